@@ -1,0 +1,485 @@
+r"""Train the connectivity-aware encoder (Sec. IV-B of the paper).
+
+    python -m jaxconn.train --config dual_fixed.py:quick [--workdir DIR] \
+        [--config.train.epochs=100 ...]
+
+``main`` only handles flags; :func:`train_and_evaluate` is the importable
+pipeline: dataset (``jaxconn.data.ensure_dataset``, or the Swiss roll) ->
+multi-scale pseudo-labels (``jaxconn.labels.compute_labels``, cached in the
+workdir) -> contrastive training -> bundle export and evaluation. A run writes
+into its workdir:
+
+  config.json, config.txt   the resolved config
+  metrics.jsonl             one JSON line per log step
+  loss.png                  loss curve (total and per scale)
+  features.png              PCA of the learned features, coloured by label
+  checkpoints/              Orbax checkpoints (every K epochs and at the end)
+  model.bundle              the exported model (see jaxconn.query)
+  summary.json              the run summary that train_and_evaluate returns
+
+Determinism: the data order of epoch ``e`` is a permutation drawn from
+``numpy.random.default_rng((seed, e))`` and the augmentation key of step ``s``
+is ``fold_in(fold_in(key(seed), e), s)``, so a run killed after a checkpoint
+and resumed gives bit-for-bit the same parameters as an uninterrupted run.
+Each epoch takes ``N // batch_size`` full batches (the remainder is dropped;
+it is a different subset every epoch).
+"""
+
+from __future__ import annotations
+
+import functools
+import json
+import pathlib
+import shutil
+import sys
+import time
+from collections.abc import Callable, Mapping
+from typing import Any
+
+import flax.struct
+import jax
+import jax.numpy as jnp
+import ml_collections
+import numpy as np
+import optax
+import orbax.checkpoint as ocp
+from absl import app, flags
+from tqdm.auto import tqdm
+
+from jaxconn import config_utils, query
+from jaxconn.nn import augment, losses, models
+
+__all__ = ["TrainState", "make_train_step", "train_and_evaluate"]
+
+_SUMMARY = "summary.json"
+
+
+@flax.struct.dataclass
+class TrainState:
+  """params and opt_state (trained), norm {'mean','std'} (n,) (fixed)."""
+  params: Any
+  opt_state: Any
+  norm: Any
+
+
+class CheckpointError(RuntimeError):
+  """A checkpoint could not be restored."""
+
+
+def make_train_step(
+    model: models.ConnectivityModel,
+    tx: optax.GradientTransformation,
+    *,
+    batch_size: int,
+    tau: float,
+    sigma: float,
+    weights: np.ndarray,
+    seed: int,
+    project: augment.ProjectFn | None = None,
+) -> Callable[..., tuple[TrainState, dict[str, jax.Array]]]:
+  """-> jitted step(state, data, perm (N,), epoch, step) -> (state, metrics).
+
+  ``data`` = {'q' (N,n), 'nullspace' (N,n,r), 'labels' (K,N)} stays on the
+  device; the step gathers batch ``step`` of permutation ``perm``, augments
+  it with key fold_in(fold_in(key(seed), epoch), step) and takes one Adam
+  step. ``state`` is donated.
+  """
+  base_key = jax.random.key(seed)
+  weights = jnp.asarray(weights, jnp.float32)
+
+  def train_step(state: TrainState, data, perm, epoch, step):
+    idx = jax.lax.dynamic_slice_in_dim(perm, step * batch_size, batch_size)
+    q = data["q"][idx]
+    key = jax.random.fold_in(jax.random.fold_in(base_key, epoch), step)
+    q_aug = augment.null_space_augment(key, q, data["nullspace"][idx], sigma,
+                                       project)
+
+    def loss_fn(params):
+      _, z = model.apply({"params": params, "norm": state.norm},
+                         jnp.concatenate([q, q_aug]))
+      return losses.multiscale_info_nce(z[:batch_size], z[batch_size:],
+                                        data["labels"][:, idx], weights, tau)
+
+    (loss, per_scale), grads = jax.value_and_grad(loss_fn, has_aux=True)(
+        state.params)
+    updates, opt_state = tx.update(grads, state.opt_state, state.params)
+    state = state.replace(params=optax.apply_updates(state.params, updates),
+                          opt_state=opt_state)
+    return state, {"loss": loss, "per_scale": per_scale}
+
+  return jax.jit(train_step, donate_argnums=0)
+
+
+@functools.lru_cache(maxsize=8)
+def _cached_train_step(model, lr, batch_size, tau, sigma, weights, seed,
+                       project):
+  """make_train_step with Adam(lr), memoised so that repeated runs in one
+  process (tests, sweeps, notebooks) reuse the compiled step."""
+  return make_train_step(model, optax.adam(lr), batch_size=batch_size, tau=tau,
+                         sigma=sigma, weights=np.asarray(weights), seed=seed,
+                         project=project)
+
+
+def epoch_permutation(seed: int, epoch: int, n: int) -> np.ndarray:
+  """The data order of one epoch: (n,) int32, a pure function of its args."""
+  return np.random.default_rng((seed, epoch)).permutation(n).astype(np.int32)
+
+
+# ----------------------------------------------------------------------------
+# Pipeline stages (host side).
+
+
+def _load_dataset(config: ml_collections.ConfigDict,
+                  workdir: pathlib.Path) -> dict[str, Any]:
+  if config.task == "swissroll":
+    from jaxconn import swissroll  # pylint: disable=g-import-not-at-top
+    return swissroll.make_dataset(config.data.num_samples, config.seed)
+  from jaxconn import data  # pylint: disable=g-import-not-at-top
+  path = data.ensure_dataset(config.task, config.data,
+                             config.data_dir or workdir)
+  return data.load_dataset(path)
+
+
+def _label_config(config: ml_collections.ConfigDict):
+  from jaxconn import labels  # pylint: disable=g-import-not-at-top
+  cfg = labels.default_label_config()
+  unknown = sorted(set(config.labels) - set(cfg))
+  if unknown:
+    raise KeyError(f"config.labels has keys {unknown} that "
+                   f"jaxconn.labels.default_label_config() does not know "
+                   f"({sorted(cfg)})")
+  with cfg.unlocked(), cfg.ignore_type():
+    for k, v in config.labels.items():
+      cfg[k] = v
+  return cfg
+
+
+def _compute_labels(config, q, workdir):
+  from jaxconn import labels  # pylint: disable=g-import-not-at-top
+  return labels.compute_labels(q, _label_config(config),
+                               cache_dir=workdir / "labels", seed=config.seed)
+
+
+def _label_array(labelset: Any, num: int) -> tuple[np.ndarray, list]:
+  """LabelSet or (K,N) array -> ((K,N) int32, scales list)."""
+  y = np.asarray(getattr(labelset, "labels", labelset))
+  if y.ndim == 1:
+    y = y[None]
+  if y.ndim != 2 or y.shape[1] != num:
+    raise ValueError(f"labels must be (K, {num}), got {y.shape}")
+  if not np.issubdtype(y.dtype, np.integer) or y.min() < -1:
+    raise ValueError("labels must be integers >= -1 (-1 = noise)")
+  scales = list(getattr(labelset, "scales", None) or
+                [f"scale {k}" for k in range(y.shape[0])])
+  return y.astype(np.int32), scales
+
+
+def _project_fn(config, project):
+  """The re-projection used by augmentation: None unless train.reproject."""
+  if not config.train.reproject:
+    return None
+  if project is not None:
+    return project
+  from jaxconn import tasks  # pylint: disable=g-import-not-at-top
+  return tasks.get_task(config.task).project
+
+
+def _write_config(config: ml_collections.ConfigDict, workdir: pathlib.Path):
+  (workdir / "config.json").write_text(config.to_json_best_effort(indent=2))
+  (workdir / "config.txt").write_text(str(config))
+
+
+def _checkpoint_manager(ckpt_dir: pathlib.Path) -> ocp.CheckpointManager:
+  return ocp.CheckpointManager(
+      ckpt_dir.absolute(), options=ocp.CheckpointManagerOptions(
+          max_to_keep=2, create=True, enable_async_checkpointing=False))
+
+
+def _restore(mngr: ocp.CheckpointManager, ckpt_dir: pathlib.Path,
+             state: TrainState) -> tuple[TrainState, int]:
+  """-> (restored state, epoch) or (state, 0) when there is no checkpoint."""
+  try:
+    epoch = mngr.latest_step()
+    if epoch is None:
+      return state, 0
+    target = jax.tree_util.tree_map(ocp.utils.to_shape_dtype_struct,
+                                    _as_tree(state))
+    tree = mngr.restore(epoch, args=ocp.args.StandardRestore(target))
+  except Exception as e:  # pylint: disable=broad-except
+    raise CheckpointError(
+        f"could not restore the checkpoint in {ckpt_dir} ({type(e).__name__}: "
+        f"{e}). It is corrupt, incomplete or from a different config. Delete "
+        f"{ckpt_dir} or pass --config.train.resume=False to start "
+        "afresh.") from e
+  return TrainState(**tree), int(epoch)
+
+
+def _as_tree(state: TrainState) -> dict[str, Any]:
+  return {"params": state.params, "opt_state": state.opt_state,
+          "norm": state.norm}
+
+
+def _read_metrics(path: pathlib.Path, upto_epoch: int) -> list[dict]:
+  if not path.exists():
+    return []
+  rows = [json.loads(line) for line in path.read_text().splitlines() if line]
+  return [r for r in rows if r["epoch"] <= upto_epoch]
+
+
+def _write_jsonl(path: pathlib.Path, rows: list[dict]):
+  tmp = path.with_suffix(".tmp")
+  tmp.write_text("".join(json.dumps(r) + "\n" for r in rows))
+  tmp.replace(path)
+
+
+# ----------------------------------------------------------------------------
+# Evaluation.
+
+
+def _knn_agreement(x: np.ndarray, y: np.ndarray, chunk: int = 1024) -> list:
+  """x (M,d), y (K,M) -> per scale, share of labelled points whose nearest
+  other point (Euclidean in x) has the same label."""
+  sq = np.sum(x * x, 1)
+  nn = np.empty(len(x), np.int64)
+  for s in range(0, len(x), chunk):
+    d = sq[s:s + chunk, None] - 2 * x[s:s + chunk] @ x.T + sq[None]
+    d[np.arange(d.shape[0]), np.arange(s, s + d.shape[0])] = np.inf
+    nn[s:s + chunk] = np.argmin(d, 1)
+  out = []
+  for yk in y:
+    keep = yk >= 0
+    out.append(float(np.mean(yk[keep] == yk[nn[keep]])) if keep.any()
+               else float("nan"))
+  return out
+
+
+def _plot_loss(rows: list[dict], scales: list, path: pathlib.Path):
+  import matplotlib  # pylint: disable=g-import-not-at-top
+  matplotlib.use("Agg")
+  import matplotlib.pyplot as plt  # pylint: disable=g-import-not-at-top
+  fig, ax = plt.subplots(figsize=(6, 4))
+  ep = [r["epoch"] for r in rows]
+  per = np.array([r["per_scale"] for r in rows])
+  for k in range(per.shape[1] if per.ndim == 2 else 0):
+    ax.plot(ep, per[:, k], lw=0.8, alpha=0.6, label=str(scales[k]))
+  ax.plot(ep, [r["loss"] for r in rows], "k", lw=2, label="weighted total")
+  ax.set(xlabel="epoch", ylabel="multi-scale InfoNCE", title="training loss")
+  ax.legend(fontsize=6)
+  fig.tight_layout()
+  fig.savefig(path, dpi=120)
+  plt.close(fig)
+
+
+def _plot_features(f: np.ndarray, y: np.ndarray, scales: list,
+                   path: pathlib.Path):
+  import matplotlib  # pylint: disable=g-import-not-at-top
+  matplotlib.use("Agg")
+  import matplotlib.pyplot as plt  # pylint: disable=g-import-not-at-top
+  fc = f - f.mean(0)
+  pc = fc @ np.linalg.svd(fc, full_matrices=False)[2][:2].T
+  ks = np.unique(np.linspace(0, len(y) - 1, min(len(y), 4)).round().astype(int))
+  fig, axes = plt.subplots(1, len(ks), figsize=(4 * len(ks), 4), squeeze=False)
+  for ax, k in zip(axes[0], ks):
+    noise = y[k] < 0
+    ax.scatter(*pc[noise].T, s=2, c="lightgrey")
+    ax.scatter(*pc[~noise].T, s=2, c=y[k][~noise] % 20, cmap="tab20",
+               vmin=0, vmax=19)
+    ax.set_title(f"{scales[k]}: {len(np.unique(y[k][~noise]))} clusters",
+                 fontsize=8)
+    ax.set_xticks([])
+    ax.set_yticks([])
+  fig.suptitle("PCA of learned features, coloured by pseudo-label")
+  fig.tight_layout()
+  fig.savefig(path, dpi=120)
+  plt.close(fig)
+
+
+# ----------------------------------------------------------------------------
+
+
+def train_and_evaluate(
+    config: ml_collections.ConfigDict,
+    workdir: str | pathlib.Path,
+    *,
+    dataset: Mapping[str, np.ndarray] | None = None,
+    labels: Any = None,
+    project: augment.ProjectFn | None = None,
+    progress: bool = True,
+) -> dict[str, Any]:
+  """Runs the whole pipeline in ``workdir``; returns the run summary.
+
+  ``dataset`` ({'q' (N,n), 'nullspace' (N,n,r)}), ``labels`` (LabelSet or
+  (K,N) int array) and ``project`` (one configuration -> (q, ok), used when
+  ``config.train.reproject``) replace the default stages, e.g. in tests.
+  """
+  workdir = pathlib.Path(workdir)
+  workdir.mkdir(parents=True, exist_ok=True)
+  _write_config(config, workdir)
+  tc = config.train
+
+  if dataset is None:
+    dataset = _load_dataset(config, workdir)
+  q = np.asarray(dataset["q"], np.float32)
+  nullspace = np.asarray(dataset["nullspace"], np.float32)
+  num, n = q.shape
+  if nullspace.shape[:2] != (num, n):
+    raise ValueError(f"nullspace {nullspace.shape} does not match q {q.shape}")
+  if labels is None:
+    labels = _compute_labels(config, q, workdir)
+  labelset = labels
+  y, scales = _label_array(labels, num)
+  weights = losses.scale_weights(len(y), tc.scale_weights)
+  batch_size = min(tc.batch_size, num)
+  steps_per_epoch = num // batch_size
+
+  model = models.ConnectivityModel(
+      hidden=tuple(config.model.hidden), feature_dim=config.model.feature_dim,
+      proj_hidden=config.model.proj_hidden, proj_dim=config.model.proj_dim)
+  tx = optax.adam(tc.lr)
+  variables = models.init_variables(model, jax.random.key(config.seed), q)
+  state = TrainState(params=variables["params"],
+                     opt_state=tx.init(variables["params"]),
+                     norm=variables["norm"])
+
+  ckpt_dir = workdir / "checkpoints"
+  if not tc.resume and ckpt_dir.exists():
+    shutil.rmtree(ckpt_dir)
+  mngr = _checkpoint_manager(ckpt_dir)
+  state, start_epoch = _restore(mngr, ckpt_dir, state)
+  metrics_path = workdir / "metrics.jsonl"
+  rows = _read_metrics(metrics_path, start_epoch)
+  _write_jsonl(metrics_path, rows)
+
+  step_fn = _cached_train_step(model, tc.lr, batch_size, tc.tau, tc.sigma,
+                               tuple(weights.tolist()), config.seed,
+                               _project_fn(config, project))
+  data = jax.device_put({"q": q, "nullspace": nullspace, "labels": y})
+
+  t0 = time.perf_counter()
+  bar = tqdm(range(start_epoch, tc.epochs), initial=start_epoch,
+             total=tc.epochs, desc=f"train {config.task}", disable=not progress,
+             dynamic_ncols=True)
+  for epoch in bar:
+    perm = jax.device_put(epoch_permutation(config.seed, epoch, num))
+    epoch_metrics = []
+    for step in range(steps_per_epoch):
+      state, m = step_fn(state, data, perm, epoch, step)
+      epoch_metrics.append(m)
+    done = epoch + 1
+    if done % tc.log_every == 0 or done == tc.epochs:
+      host = jax.device_get(epoch_metrics)
+      loss = float(np.mean([h["loss"] for h in host]))
+      if not np.isfinite(loss):
+        raise FloatingPointError(
+            f"loss is {loss} at epoch {done} (workdir {workdir}); lower "
+            "config.train.lr or check the dataset for NaN/duplicate samples. "
+            "The last checkpoint in checkpoints/ predates the divergence.")
+      row = {"epoch": done, "step": done * steps_per_epoch, "loss": loss,
+             "per_scale": np.mean([h["per_scale"] for h in host], 0).tolist(),
+             "time": time.perf_counter() - t0}
+      rows.append(row)
+      with metrics_path.open("a") as f:
+        f.write(json.dumps(row) + "\n")
+      bar.set_postfix(loss=f"{loss:.4f}")
+    if done % tc.checkpoint_every == 0 or done == tc.epochs:
+      mngr.save(done, args=ocp.args.StandardSave(_as_tree(state)))
+  jax.block_until_ready(state)
+  train_seconds = time.perf_counter() - t0
+  mngr.wait_until_finished()
+  mngr.close()
+
+  return _evaluate(config, workdir, state, model, q, y, scales, labelset,
+                   dataset, rows, train_seconds,
+                   epochs_run=tc.epochs - start_epoch,
+                   steps_per_epoch=steps_per_epoch)
+
+
+def _evaluate(config, workdir, state, model, q, y, scales, labelset, dataset,
+              rows, train_seconds, *, epochs_run, steps_per_epoch):
+  """Bundle export, pictures, label agreement; writes summary.json."""
+  variables = {"params": state.params, "norm": state.norm}
+  bundle = query.save_bundle(
+      workdir / query.BUNDLE_NAME, variables, task=config.task, n=q.shape[1],
+      model=config.model.to_dict(),
+      extra={"seed": config.seed, "epochs": config.train.epochs,
+             "scales": [str(s) for s in scales]})
+  fm = query.FeatureModel.load(bundle)
+  sub = np.random.default_rng(config.seed).permutation(len(q))[
+      :config.eval.num_points]
+  feats = np.asarray(fm.embed(q[sub]))
+  ys = y[:, sub]
+  _plot_features(feats, ys, scales, workdir / "features.png")
+  if rows:
+    _plot_loss(rows, scales, workdir / "loss.png")
+  norm = jax.device_get(state.norm)
+  summary = {
+      "task": config.task, "workdir": str(workdir), "bundle": str(bundle),
+      "bundle_bytes": bundle.stat().st_size,
+      "num_params": models.num_params(state.params),
+      "num_samples": int(len(q)), "num_scales": int(len(y)),
+      "scales": [str(s) for s in scales],
+      "epochs": config.train.epochs, "epochs_run": epochs_run,
+      "steps_per_epoch": steps_per_epoch,
+      "train_seconds": train_seconds,
+      "first_loss": rows[0]["loss"] if rows else None,
+      "final_loss": rows[-1]["loss"] if rows else None,
+      "knn_agreement_feature": _knn_agreement(feats, ys),
+      "knn_agreement_joint": _knn_agreement(
+          (q[sub] - norm["encoder"]["mean"]) / norm["encoder"]["std"], ys),
+      "device": str(jax.devices()[0]),
+  }
+  if config.task == "swissroll":
+    summary.update(_swissroll_report(config, dataset, labelset, scales))
+  (workdir / _SUMMARY).write_text(json.dumps(summary, indent=2))
+  return summary
+
+
+def _swissroll_report(config, dataset, labelset, scales) -> dict[str, Any]:
+  from jaxconn import swissroll  # pylint: disable=g-import-not-at-top
+  out = {}
+  if config.eval.multiscale_plot:
+    path = pathlib.Path(config.eval.multiscale_plot)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    swissroll.plot_multiscale(dataset["q"], labelset, path)
+    out["multiscale_plot"] = str(path)
+  ari = [float(a) for a in swissroll.component_recovery(
+      labelset, dataset["component"])]
+  out["ari_vs_components"] = ari
+  print("Adjusted Rand index of the pseudo-labels vs the true components:")
+  coarse = len(ari) // 2
+  for k, (s, a) in enumerate(zip(scales, ari)):
+    tag = "  (coarse)" if k >= coarse else ""
+    print(f"  {s}: ARI {a:.3f}{tag}")
+  return out
+
+
+# ----------------------------------------------------------------------------
+# Command line.
+
+_CONFIG = config_utils.define_config_flag("config")
+_WORKDIR = flags.DEFINE_string(
+    "workdir", None, "run directory; default runs/<config name>[_<variant>]")
+
+
+def _default_workdir(spec: str) -> str:
+  path, _, arg = spec.partition(":")
+  name = pathlib.Path(path).name.removesuffix(".py")
+  return str(pathlib.Path("runs") / (f"{name}_{arg}" if arg else name))
+
+
+def main(argv):
+  if len(argv) > 1:
+    raise app.UsageError(f"unexpected arguments {argv[1:]}")
+  if _CONFIG.value is None:
+    raise app.UsageError(
+        "--config is required, e.g. --config dual_fixed.py:quick; packaged "
+        f"configs: {config_utils.available_configs()}")
+  workdir = _WORKDIR.value or _default_workdir(
+      flags.FLAGS["config"].config_filename)
+  summary = train_and_evaluate(_CONFIG.value, workdir)
+  json.dump(summary, sys.stdout, indent=2)
+  print()
+
+
+if __name__ == "__main__":
+  app.run(main)
