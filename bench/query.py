@@ -1,6 +1,6 @@
 """Query latency of a FeatureModel on whatever device JAX sees.
 
-    python bench/query.py [--config dual_fixed.py] [--bundle RUN_DIR] [--repeats 200]
+    python bench/query.py [--config dual_fixed.py] [--bundle RUN_DIR]
 
 End-to-end wall-clock latency (NumPy in, host values out, transfers
 included) of ``embed`` for 1 configuration and batches of 100 and 10,000, and
@@ -24,11 +24,14 @@ import time
 import jax
 import numpy as np
 
+# bench/train.py's helpers; importing it also puts the repo root on sys.path.
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from train import ROOT, environment, write_results  # pylint: disable=g-import-not-at-top,wrong-import-position
+# pylint: disable=g-import-not-at-top,wrong-import-position
+from train import ROOT, environment, write_results
 
-from jaxconn import FeatureModel, config_utils, query  # pylint: disable=g-import-not-at-top,wrong-import-position
-from jaxconn.nn import models  # pylint: disable=g-import-not-at-top,wrong-import-position
+from jaxconn import FeatureModel, config_utils, query
+from jaxconn.nn import models
+# pylint: enable=g-import-not-at-top,wrong-import-position
 
 PAPER_EMBED_MS = 0.783
 SELECT_TARGET_MS = 1.0

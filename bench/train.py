@@ -137,7 +137,8 @@ def bench(config, steps: int, num_samples: int | None) -> dict:
 
 def _markdown(result: dict, env: dict) -> str:
   full = result["full_run"]
-  est = full["estimated_s"]
+  est, target = full["estimated_s"], full["h100_target_s"]
+  epochs, samples = f"{full['epochs']:,}", f"{full['num_samples']:,}"
   return f"""# Training throughput ({env['platform']})
 
 Command: `{env['command']}`, {env['date']}.
@@ -147,8 +148,8 @@ numpy {env['numpy']}, Python {env['python']}; host load average
 {env['load_avg_1m']:.1f} at the start (other jobs share this machine).
 
 Model and batch of `{result['config_task']}` (n = {result['n']},
-{result['num_params']:,} parameters), batch {result['batch_size']} anchors + their
-null-space views, {result['num_scales']} label scales, synthetic data of
+{result['num_params']:,} parameters), batch {result['batch_size']} anchors +
+their null-space views, {result['num_scales']} label scales, synthetic data of
 {result['num_samples']:,} samples.
 
 | quantity | value |
@@ -157,9 +158,9 @@ null-space views, {result['num_scales']} label scales, synthetic data of
 | time per step | {result['step_ms']:.2f} ms |
 | steps/s | {result['steps_per_s']:.1f} |
 | anchors/s | {result['samples_per_s']:,.0f} |
-| full run: {full['epochs']:,} epochs x {full['num_samples']:,} samples | {full['steps']:,} steps |
+| full run: {epochs} epochs x {samples} samples | {full['steps']:,} steps |
 | estimated full-run time here | {est:,.0f} s ({est / 3600:.2f} h) |
-| target on one H100 | {full['h100_target_s']:.0f} s ({est / full['h100_target_s']:.1f}x the target) |
+| target on one H100 | {target:.0f} s (estimate = {est / target:.2f}x target) |
 """
 
 

@@ -214,6 +214,35 @@ def _restore(mngr: ocp.CheckpointManager, ckpt_dir: pathlib.Path,
   return TrainState(**tree), int(epoch)
 
 
+# Keys that may change between a run and its resumption.
+_RESUME_FREE = ("epochs", "log_every", "checkpoint_every", "resume")
+
+
+def _check_resumable(workdir: pathlib.Path, ckpt_dir: pathlib.Path, config):
+  """Refuses to resume checkpoints written under a different config."""
+  previous = workdir / "config.json"
+  if not (ckpt_dir.exists() and previous.exists()):
+    return
+  def flat(c: dict, prefix: str = "") -> dict:
+    out = {}
+    for k, v in c.items():
+      if isinstance(v, dict):
+        out.update(flat(v, f"{prefix}{k}."))
+      else:
+        out[f"{prefix}{k}"] = v
+    return {k: v for k, v in out.items() if not k.startswith("eval.") and
+            k.removeprefix("train.") not in _RESUME_FREE}
+  old = flat(json.loads(previous.read_text()))
+  new = flat(json.loads(config.to_json_best_effort()))
+  if old != new:
+    diff = sorted(k for k in set(old) | set(new) if old.get(k) != new.get(k))
+    raise CheckpointError(
+        f"{ckpt_dir} was written with a different config (differs in "
+        f"{diff}; see {previous}). Only train.{list(_RESUME_FREE)} and eval "
+        "may change on resume: pass --config.train.resume=False to start "
+        "afresh, or use another --workdir.")
+
+
 def _as_tree(state: TrainState) -> dict[str, Any]:
   return {"params": state.params, "opt_state": state.opt_state,
           "norm": state.norm}
@@ -314,8 +343,12 @@ def train_and_evaluate(
   """
   workdir = pathlib.Path(workdir)
   workdir.mkdir(parents=True, exist_ok=True)
-  _write_config(config, workdir)
   tc = config.train
+  ckpt_dir = workdir / "checkpoints"
+  if not tc.resume and ckpt_dir.exists():
+    shutil.rmtree(ckpt_dir)
+  _check_resumable(workdir, ckpt_dir, config)
+  _write_config(config, workdir)
 
   if dataset is None:
     dataset = _load_dataset(config, workdir)
@@ -341,9 +374,6 @@ def train_and_evaluate(
                      opt_state=tx.init(variables["params"]),
                      norm=variables["norm"])
 
-  ckpt_dir = workdir / "checkpoints"
-  if not tc.resume and ckpt_dir.exists():
-    shutil.rmtree(ckpt_dir)
   mngr = _checkpoint_manager(ckpt_dir)
   state, start_epoch = _restore(mngr, ckpt_dir, state)
   metrics_path = workdir / "metrics.jsonl"
@@ -388,14 +418,14 @@ def train_and_evaluate(
   mngr.wait_until_finished()
   mngr.close()
 
-  return _evaluate(config, workdir, state, model, q, y, scales, labelset,
-                   dataset, rows, train_seconds,
+  return _evaluate(config, workdir, state, q, y, scales, labelset, dataset,
+                   rows, train_seconds,
                    epochs_run=tc.epochs - start_epoch,
                    steps_per_epoch=steps_per_epoch)
 
 
-def _evaluate(config, workdir, state, model, q, y, scales, labelset, dataset,
-              rows, train_seconds, *, epochs_run, steps_per_epoch):
+def _evaluate(config, workdir, state, q, y, scales, labelset, dataset, rows,
+              train_seconds, *, epochs_run, steps_per_epoch):
   """Bundle export, pictures, label agreement; writes summary.json."""
   variables = {"params": state.params, "norm": state.norm}
   bundle = query.save_bundle(
@@ -445,12 +475,23 @@ def _swissroll_report(config, dataset, labelset, scales) -> dict[str, Any]:
   ari = [float(a) for a in swissroll.component_recovery(
       labelset, dataset["component"])]
   out["ari_vs_components"] = ari
+  coarse = _coarse_scales(scales)
+  out["ari_coarse_mean"] = float(np.mean([ari[k] for k in coarse]))
   print("Adjusted Rand index of the pseudo-labels vs the true components:")
-  coarse = len(ari) // 2
   for k, (s, a) in enumerate(zip(scales, ari)):
-    tag = "  (coarse)" if k >= coarse else ""
-    print(f"  {s}: ARI {a:.3f}{tag}")
+    print(f"  {s}: ARI {a:.3f}{'  (coarse)' if k in coarse else ''}")
+  print(f"  mean over the coarse scales: {out['ari_coarse_mean']:.3f}")
   return out
+
+
+def _coarse_scales(scales: list) -> list[int]:
+  """Indices of the coarse half of the scales: n_neighbors at or above the
+  median when scales are (n_neighbors, min_dist) pairs, else the last half."""
+  try:
+    nn = np.array([float(s[0]) for s in scales])
+  except (TypeError, ValueError, IndexError):
+    return list(range(len(scales) // 2, len(scales)))
+  return [k for k in range(len(scales)) if nn[k] >= np.median(nn)]
 
 
 # ----------------------------------------------------------------------------

@@ -1,9 +1,13 @@
 """End-to-end training on a toy manifold; augmentation; resume semantics."""
 
 import json
+import pathlib
+import sys
+import types
 
 import jax
 import jax.numpy as jnp
+import ml_collections
 import numpy as np
 import pytest
 
@@ -121,11 +125,54 @@ def test_corrupt_checkpoint_error_then_fresh_start(reference_run, tmp_path):
   assert _params_digest(tmp_path) == _params_digest(reference_run[0])
 
 
+def test_resume_with_other_config_is_refused(tmp_path):
+  _run(tmp_path, _config(epochs=2))
+  with pytest.raises(train.CheckpointError,
+                     match=r"differs in \['train.lr'\]"):
+    _run(tmp_path, _config(lr=1e-2))
+
+
 def test_nan_is_caught(tmp_path):
   bad = dict(DATASET, q=DATASET["q"].copy())
   bad["q"][5] = np.nan
   with pytest.raises(FloatingPointError, match="loss is nan at epoch 1"):
     _run(tmp_path, _config(epochs=1), dataset=bad)
+
+
+def test_default_stages_swissroll_path(tmp_path, monkeypatch, capsys):
+  """Without injections the run calls jaxconn.swissroll and jaxconn.labels
+  (stand-ins here: the real ones are tested in their own files)."""
+  import jaxconn  # pylint: disable=g-import-not-at-top
+  seen = {}
+
+  def compute_labels(x, cfg, *, cache_dir=None, progress=True, seed=0):
+    seen.update(cfg=cfg, cache_dir=cache_dir, n=len(x))
+    return types.SimpleNamespace(labels=LABELS, scales=((5, 0.1), (50, 0.1)))
+
+  fake_labels = types.SimpleNamespace(
+      default_label_config=lambda: ml_collections.ConfigDict(dict(
+          n_neighbors=(15,), min_dist=(0.1,), n_components=2,
+          min_cluster_size=5, min_samples=5, n_epochs=0)),
+      compute_labels=compute_labels)
+  fake_swissroll = types.SimpleNamespace(
+      make_dataset=lambda n, seed: dict(DATASET, component=LABELS[0]),
+      plot_multiscale=lambda x, ls, path: pathlib.Path(path).write_text("png"),
+      component_recovery=lambda ls, comp: [0.5, 1.0])
+  for name, module in (("labels", fake_labels), ("swissroll", fake_swissroll)):
+    monkeypatch.setitem(sys.modules, f"jaxconn.{name}", module)
+    monkeypatch.setattr(jaxconn, name, module, raising=False)
+  config = _config(epochs=2)
+  config.task = "swissroll"
+  config.eval.multiscale_plot = str(tmp_path / "fig" / "swissroll.png")
+  summary = train.train_and_evaluate(config, tmp_path / "run", progress=False)
+  assert seen["n"] == len(DATASET["q"])
+  assert seen["cache_dir"] == tmp_path / "run" / "labels"
+  # config.labels overrides the defaults; keys it does not name are kept.
+  assert seen["cfg"].n_neighbors == (10, 50) and seen["cfg"].n_epochs == 0
+  assert (tmp_path / "fig" / "swissroll.png").is_file()
+  assert summary["ari_vs_components"] == [0.5, 1.0]
+  assert summary["ari_coarse_mean"] == 1.0
+  assert "(50, 0.1): ARI 1.000  (coarse)" in capsys.readouterr().out
 
 
 def test_augment_stays_in_null_space():

@@ -24,8 +24,9 @@ Conventions (the paper leaves them open; the NumPy reference in
 Cost: one ``exp`` of the (2B, 2B) similarity matrix serves all K scales;
 the per-scale positive sums are row-wise dot products with a (K, B, B) label
 mask (the two views share labels), about 6x faster on a CPU than K masked
-``logsumexp`` passes over (K, 2B, 2B). Each row is shifted by its maximum, so nothing overflows;
-a row always has at least one positive (its view), so nothing is NaN.
+``logsumexp`` passes over (K, 2B, 2B). Each row is shifted by its maximum, so
+nothing overflows; a row always has at least one positive (its view), so
+nothing is NaN.
 """
 
 from __future__ import annotations
