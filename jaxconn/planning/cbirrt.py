@@ -1,0 +1,637 @@
+"""Batched projection-based bidirectional RRT (CBiRRT, Berenson et al. 2009).
+
+``plan`` solves B independent constrained planning problems at once (the batch
+axis is anything: scenes x strategies x candidate pairs, or the S*G pairs of
+one scene, see ``pair_grid``). It is generic over the constraint and the
+collision checker, given as pure JAX functions of ONE configuration
+(``ConstrainedFns``) and a per-problem ``params`` pytree.
+
+Algorithm (per problem, standard CBiRRT): tree 0 is rooted at the start, tree
+1 at the goal. Iteration i draws ``q_rand`` uniformly in the joint limits
+(projected onto the manifold when ``project_samples``), extends tree
+``i % 2`` from its nearest node toward it, then extends the other tree from its
+nearest node toward the node that extension reached (CONNECT). An extension
+repeats constrained steps: move at most ``step`` toward the target, project,
+and stop on projection failure, an invalid point or edge, no progress toward
+the target, a projected step longer than ``lam * step``, reaching the target
+or ``max_extend_steps`` steps. CONNECT reaching its target joins the trees.
+
+Edges (manifold-faithful validation, choice (b) of the design brief): the edge
+between two nodes is the projected chord of ``path.edge_points``; every
+interior point must project, lie within the limits, pass ``valid`` and have
+``|residual| <= residual_tol``, and consecutive points must be at most
+``edge_resolution`` apart (2-norm). The returned path is densified through the
+same points and re-validated, so the straight segments a user interpolates
+between its waypoints are at most ``edge_resolution`` long, with both ends on
+the manifold and valid.
+
+Batching without lock-step waste: each problem is a small state machine and
+the jitted loop advances every problem by one constrained *step* per tick
+(starting a new extension, with its nearest-neighbour query, whenever the
+previous one ended), so no problem idles while another finishes a long
+extension. The host calls one jitted chunk of ticks at a time, checks the wall
+clock between chunks and records when each problem was solved; solved or
+failed problems are frozen (no-ops). Chunk lengths are traced, so adapting them
+never recompiles. Each problem's result depends only on its key, start, goal
+and params, not on the batch, the chunking or the device speed (a run stopped
+by the time limit can differ in how far it got), up to float rounding between
+differently shaped compiled programs (none seen on the toys, where the tests
+require bit-identical results).
+
+Timing: ``plan`` compiles everything before its clock starts. ``time_s[b]`` is
+the wall time from the start of the search to the end of the chunk in which
+problem b was solved (chunks last about ``target_chunk_s``, so this is
+conservative by at most one chunk); in a batch, the B problems share the
+device, so it is the batch's time, not a single query's. Path post-processing
+(extraction, shortcutting, densification, re-validation) runs once after the
+search and is reported as ``postprocess_s`` for the whole batch.
+
+Between consecutive returned waypoints (both on the manifold within
+``residual_tol`` and valid, at most ``edge_resolution`` apart) the straight
+segment deviates from the manifold by O(curvature * resolution^2) (about
+1e-5 for unit curvature at 0.01) and is collision-free if ``valid`` is
+conservative by the distance a point can sweep over half a segment, as
+collision margins of a few millimetres are.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import enum
+import functools
+import math
+import time
+from collections.abc import Callable
+from typing import Any, NamedTuple
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+from flax import struct
+
+from jaxconn.planning import path as path_lib
+from jaxconn.planning import tree as tree_lib
+
+__all__ = [
+    "CBiRRTConfig", "ConstrainedFns", "PlanResult", "PlanState", "Progress",
+    "Status", "pair_grid", "plan",
+]
+
+_EXTEND, _CONNECT = 0, 1
+# Planning-time checks are this much stricter than the final re-validation, so
+# float rounding between two compiled programs cannot flip a verdict.
+_STRICT = 0.999
+_DENSIFY_CHUNK = 2048  # edges per densification call (one compiled shape)
+
+
+class Status(enum.IntEnum):
+  """Per-problem outcome."""
+  TIMEOUT = 0   # still searching (in a result: stopped by the time limit)
+  SOLVED = 1    # trees joined; path returned
+  BUDGET = 2    # max_iters iterations spent
+  FULL = 3      # a tree ran out of capacity
+  INVALID = 4   # start or goal invalid or off the manifold
+  REJECTED = 5  # the densified path failed the final re-validation
+
+
+@dataclasses.dataclass(frozen=True)
+class ConstrainedFns:
+  """The problem's functions; one configuration each, pure JAX, vmap-able.
+
+  Hashable by identity: build it once per task so ``plan`` reuses compiled
+  programs.
+  """
+  # project(q (n,), params) -> (q_proj (n,), ok ()): onto the manifold.
+  project: Callable[[jax.Array, Any], tuple[jax.Array, jax.Array]]
+  # valid(q (n,), params) -> (): within limits and collision-free.
+  valid: Callable[[jax.Array, Any], jax.Array]
+  # residual(q (n,), params) -> (m,): constraint residual; None skips the
+  # residual checks (then ``project``'s ok is trusted alone).
+  residual: Callable[[jax.Array, Any], jax.Array] | None = None
+
+
+@dataclasses.dataclass(frozen=True)
+class CBiRRTConfig:
+  """Static planner settings (hashable: a jit static argument)."""
+  step: float = 0.1              # delta: longest unprojected step (rad); paper 0.05-0.5
+  lam: float = 5.0               # reject projected steps longer than lam * step
+  capacity: int = 2048           # C: slots per tree
+  max_extend_steps: int = 64     # steps per extension / connect / shortcut steer
+  edge_resolution: float = 0.01  # longest gap between checked edge points (2-norm, rad)
+  edge_margin: float = 0.9       # chord spacing = margin * resolution (projection stretches it)
+  residual_tol: float = 1e-3     # |residual|_2 bound for nodes and edge points
+  goal_bias: float = 0.0         # probability of extending toward the other root
+  project_samples: bool = True   # project q_rand onto the manifold first
+  reach_eps: float = 1e-6        # "reached the target" distance (2-norm)
+  steps_per_chunk: int = 128     # ticks in the first chunk (later adapted)
+  shortcut_iters: int = 50       # shortcut rounds per solved path (0: none)
+
+  @property
+  def max_edge_segments(self) -> int:
+    """Segments of the longest admissible edge (lam * step)."""
+    return max(1, math.ceil(
+        self.lam * self.step / (self.edge_resolution * self.edge_margin)))
+
+
+@struct.dataclass
+class PlanState:
+  """One problem's search state (a batch of them carries a leading (B,) axis)."""
+  trees: tree_lib.TreePair
+  key: jax.Array          # (2,) uint32 raw PRNG key.
+  status: jax.Array       # () int32 Status; TIMEOUT while searching.
+  iteration: jax.Array    # () int32 iterations started (samples drawn).
+  phase: jax.Array        # () int32 _EXTEND or _CONNECT: the current extension's role.
+  fresh: jax.Array        # () bool the next tick starts a new extension.
+  grow: jax.Array         # () int32 tree grown by the current extension.
+  cur: jax.Array          # () int32 slot (in tree `grow`) of the extension's end.
+  steps: jax.Array        # () int32 steps taken by the current extension.
+  target: jax.Array       # (n,) the current extension's target.
+  target_on: jax.Array    # () bool target is on the manifold (may be landed on).
+  target_slot: jax.Array  # () int32 CONNECT: target's slot in tree 1 - grow.
+  link: jax.Array         # (2,) int32 solved: slots in trees 0 / 1 joined by an edge.
+
+
+class Progress(NamedTuple):
+  """What ``plan`` reports to its ``progress`` callback after every chunk."""
+  elapsed_s: float
+  status: np.ndarray      # (B,) int Status
+  iterations: np.ndarray  # (B,) int
+
+
+@dataclasses.dataclass
+class PlanResult:
+  """Host-side (NumPy) results of ``plan``."""
+  success: np.ndarray      # (B,) bool: solved and the path passed re-validation.
+  status: np.ndarray       # (B,) int Status.
+  time_s: np.ndarray       # (B,) s from search start until seen solved; NaN if not.
+  iterations: np.ndarray   # (B,) iterations used.
+  tree_sizes: np.ndarray   # (B, 2) nodes in the start / goal tree.
+  paths: list[np.ndarray]  # B arrays (L_b, n): densified path; (0, n) on failure.
+  path_length: np.ndarray  # (B,) joint-space length of paths[b] (2-norm); NaN on failure.
+  elapsed_s: float         # search wall time (compilation excluded).
+  postprocess_s: float     # extraction + shortcutting + densification wall time.
+
+  @property
+  def path_len(self) -> np.ndarray:
+    """(B,) waypoints per path."""
+    return np.array([len(p) for p in self.paths], np.int64)
+
+  def padded_paths(self) -> np.ndarray:
+    """-> (B, max L, n) paths, each padded by repeating its last waypoint."""
+    n = self.paths[0].shape[1]
+    size = max(1, int(self.path_len.max(initial=0)))
+    out = np.zeros((len(self.paths), size, n), self.paths[0].dtype)
+    for b, p in enumerate(self.paths):
+      if len(p):
+        out[b, :len(p)], out[b, len(p):] = p, p[-1]
+    return out
+
+
+def pair_grid(starts: jax.Array, goals: jax.Array) -> tuple[jax.Array, jax.Array]:
+  """starts (S, n), goals (G, n) -> all pairs (S*G, n), (S*G, n); pair s*G + g."""
+  num_s, num_g = starts.shape[0], goals.shape[0]
+  return jnp.repeat(starts, num_g, axis=0), jnp.tile(goals, (num_s, 1))
+
+
+# ----------------------------------------------------------------- checks ---
+
+
+def _point_ok(fns: ConstrainedFns, cfg: CBiRRTConfig, q: jax.Array, params: Any,
+              lower: jax.Array, upper: jax.Array, slack: float) -> jax.Array:
+  """q (n,) -> () finite, within limits, valid, |residual| <= slack * tol."""
+  ok = jnp.all(jnp.isfinite(q)) & jnp.all(q >= lower) & jnp.all(q <= upper)
+  ok &= jnp.asarray(fns.valid(q, params), bool)
+  if fns.residual is not None:
+    ok &= jnp.linalg.norm(fns.residual(q, params)) <= slack * cfg.residual_tol
+  return ok
+
+
+def _edge(fns: ConstrainedFns, cfg: CBiRRTConfig, qa: jax.Array, qb: jax.Array,
+          params: Any, lower: jax.Array, upper: jax.Array, slack: float,
+          max_segments: int | None = None
+          ) -> tuple[jax.Array, jax.Array, jax.Array]:
+  """qa (n,), qb (n,) -> (edge points (M+1, n), segments (), valid ())."""
+  points, segments, ok = path_lib.edge_points(
+      qa, qb, lambda q: fns.project(q, params), _spacing(cfg),
+      max_segments or cfg.max_edge_segments)
+  point_ok = jax.vmap(
+      lambda q: _point_ok(fns, cfg, q, params, lower, upper, slack))(points[1:-1])
+  interior = jnp.arange(1, points.shape[0] - 1) < segments
+  gaps = jnp.linalg.norm(jnp.diff(points, axis=0), axis=-1)
+  valid = (jnp.all(ok) & jnp.all(point_ok | ~interior)
+           & jnp.all(gaps <= slack * cfg.edge_resolution))
+  return points, segments, valid
+
+
+def _spacing(cfg: CBiRRTConfig) -> float:
+  return cfg.edge_resolution * cfg.edge_margin
+
+
+def _edge_limits(cfg: CBiRRTConfig) -> tuple[int, ...]:
+  """Static edge sizes (segments) the batched edge check chooses from."""
+  limits = [math.ceil(1.5 * cfg.step / _spacing(cfg))]
+  while limits[-1] < cfg.max_edge_segments:
+    limits.append(2 * limits[-1])
+  return tuple(limits[:-1]) + (cfg.max_edge_segments,)
+
+
+class _Step(NamedTuple):
+  q: jax.Array        # (n,) the new point (q itself where it did not move).
+  ok: jax.Array       # () the step is admissible (point and edge valid).
+  reached: jax.Array  # () ok and the new point is the target (within reach_eps).
+  moved: jax.Array    # () ok and the new point differs from q.
+
+
+def _propose(fns: ConstrainedFns, cfg: CBiRRTConfig, q: jax.Array,
+             target: jax.Array, target_on: jax.Array, params: Any,
+             lower: jax.Array, upper: jax.Array) -> tuple[_Step, jax.Array]:
+  """q (n,), target (n,), target_on () -> (step toward target, edge segments ()).
+
+  Everything but the edge check (``_with_edge``): a step of at most ``step``,
+  projected (or landing on an on-manifold target), making progress, not longer
+  than ``lam * step``, at a valid point.
+  """
+  diff = target - q
+  dist = jnp.linalg.norm(diff)
+  there = dist <= cfg.reach_eps
+  within = dist <= cfg.step
+  q_step = jnp.where(within, target,
+                     q + diff * (cfg.step / jnp.maximum(dist, cfg.reach_eps)))
+  q_proj, ok_proj = fns.project(q_step, params)
+  land = within & target_on  # the target is on the manifold: step onto it
+  q_new = jnp.where(land, target, q_proj)
+  length = jnp.linalg.norm(q_new - q)
+  ok = (land | jnp.asarray(ok_proj, bool))
+  ok &= jnp.linalg.norm(target - q_new) < dist  # progress
+  ok &= length <= cfg.lam * cfg.step
+  ok &= _point_ok(fns, cfg, q_new, params, lower, upper, _STRICT)
+  q_new = jnp.where(there, q, q_new)
+  ok |= there
+  close = jnp.linalg.norm(target - q_new) <= cfg.reach_eps
+  segments = jnp.where(ok & ~there, jnp.ceil(length / _spacing(cfg)), 1)
+  return _Step(q=q_new, ok=ok, reached=ok & close, moved=ok & ~there), segments
+
+
+def _with_edge(step: _Step, edge_ok: jax.Array) -> _Step:
+  """Adds the edge check's verdict to a proposed step."""
+  return _Step(q=step.q, ok=step.ok & edge_ok, reached=step.reached & edge_ok,
+               moved=step.moved & edge_ok)
+
+
+def _step(fns: ConstrainedFns, cfg: CBiRRTConfig, q: jax.Array, target: jax.Array,
+          target_on: jax.Array, params: Any, lower: jax.Array,
+          upper: jax.Array) -> _Step:
+  """q (n,), target (n,), target_on () -> one checked constrained step toward target."""
+  step, _ = _propose(fns, cfg, q, target, target_on, params, lower, upper)
+  return _with_edge(
+      step, _edge(fns, cfg, q, step.q, params, lower, upper, _STRICT)[2])
+
+
+# ----------------------------------------------------------- state machine ---
+#
+# A tick is three per-problem phases with a batch-wide reduction between
+# them, so that two costs scale with what the batch needs rather than with
+# their static bounds: the nearest-node search covers only the slots filled in
+# the largest tree being searched, and the edge check only the segments of the
+# longest edge being checked (lax.switch over static sizes, index shared by the
+# batch). Results do not depend on the choice: every size is large enough.
+
+
+def _init(fns: ConstrainedFns, cfg: CBiRRTConfig, start: jax.Array,
+          goal: jax.Array, key: jax.Array, params: Any, lower: jax.Array,
+          upper: jax.Array) -> PlanState:
+  """start (n,), goal (n,), key (2,) -> initial search state of one problem."""
+  ok = (_point_ok(fns, cfg, start, params, lower, upper, _STRICT)
+        & _point_ok(fns, cfg, goal, params, lower, upper, _STRICT))
+  zero = jnp.int32(0)
+  return PlanState(
+      trees=tree_lib.init(start, goal, cfg.capacity), key=key,
+      status=jnp.where(ok, Status.TIMEOUT, Status.INVALID).astype(jnp.int32),
+      iteration=zero, phase=jnp.int32(_EXTEND), fresh=jnp.bool_(True),
+      grow=zero, cur=zero, steps=zero, target=start, target_on=jnp.bool_(True),
+      target_slot=jnp.int32(-1), link=jnp.full((2,), -1, jnp.int32))
+
+
+def _begin(fns: ConstrainedFns, cfg: CBiRRTConfig, s: PlanState, params: Any,
+           lower: jax.Array, upper: jax.Array, max_iters: jax.Array,
+           search: jax.Array) -> PlanState:
+  """Tick phase 1: starts a new extension where the last one ended.
+
+  EXTEND (iteration i): tree i % 2 toward a fresh sample. CONNECT: the other
+  tree toward the node the EXTEND reached. Spends the iteration budget; the
+  nearest-node search covers ``search_limits(C)[search]`` slots.
+  """
+  running = s.status == Status.TIMEOUT
+  is_ext = s.phase == _EXTEND
+  out_of_budget = running & s.fresh & is_ext & (s.iteration >= max_iters)
+  begin = running & s.fresh & ~out_of_budget
+  key, k_sample, k_bias = jax.random.split(s.key, 3)
+
+  ext_grow = s.iteration % 2
+  q_rand = jax.random.uniform(k_sample, lower.shape, lower.dtype, lower, upper)
+  rand_on = jnp.bool_(False)
+  if cfg.project_samples:
+    q_proj, ok_proj = fns.project(q_rand, params)
+    rand_on = jnp.asarray(ok_proj, bool) & jnp.all(jnp.isfinite(q_proj))
+    q_rand = jnp.where(rand_on, q_proj, q_rand)
+  if cfg.goal_bias > 0:
+    to_root = jax.random.uniform(k_bias) < cfg.goal_bias
+    q_rand = jnp.where(to_root, s.trees.nodes[1 - ext_grow, 0], q_rand)
+    rand_on |= to_root
+  grow = jnp.where(is_ext, ext_grow, 1 - s.grow)
+  target = jnp.where(is_ext, q_rand, s.trees.nodes[s.grow, s.cur])
+  cur = tree_lib.nearest_within(s.trees, grow, target,
+                                tree_lib.search_limits(cfg.capacity), search)
+  pick = lambda new, old: jnp.where(begin, new, old)
+  return s.replace(
+      key=jnp.where(running, key, s.key),
+      status=jnp.where(out_of_budget, Status.BUDGET, s.status).astype(jnp.int32),
+      iteration=s.iteration + (begin & is_ext).astype(jnp.int32),
+      fresh=s.fresh & ~begin, grow=pick(grow, s.grow), cur=pick(cur, s.cur),
+      steps=pick(0, s.steps), target=pick(target, s.target),
+      target_on=pick(jnp.where(is_ext, rand_on, True), s.target_on),
+      target_slot=pick(jnp.where(is_ext, -1, s.cur), s.target_slot))
+
+
+def _propose_tick(fns: ConstrainedFns, cfg: CBiRRTConfig, s: PlanState,
+                  params: Any, lower: jax.Array, upper: jax.Array
+                  ) -> tuple[_Step, jax.Array]:
+  """Tick phase 2: the current extension's next step, before its edge check."""
+  step, segments = _propose(fns, cfg, s.trees.nodes[s.grow, s.cur], s.target,
+                            s.target_on, params, lower, upper)
+  return step, jnp.where(s.status == Status.TIMEOUT, segments, 1)
+
+
+def _commit(fns: ConstrainedFns, cfg: CBiRRTConfig, s: PlanState, step: _Step,
+            params: Any, lower: jax.Array, upper: jax.Array,
+            edge: jax.Array) -> PlanState:
+  """Tick phase 3: checks the step's edge (``_edge_limits(cfg)[edge]``
+  segments at most), adds the node, ends the extension where due and
+  joins the trees where CONNECT reached its target."""
+  active = s.status == Status.TIMEOUT
+  q = s.trees.nodes[s.grow, s.cur]
+  branches = [
+      functools.partial(_edge, fns, cfg, slack=_STRICT, max_segments=m)
+      for m in _edge_limits(cfg)]
+  edge_ok = jax.lax.switch(
+      edge, [lambda *a, f=f: f(*a)[2] for f in branches],
+      q, step.q, params, lower, upper)
+  step = _with_edge(step, edge_ok)
+  is_ext = s.phase == _EXTEND
+  joined = ~is_ext & step.reached  # CONNECT reached the other tree's node
+  want = active & step.moved & ~joined
+  trees, slot, added = tree_lib.add(s.trees, s.grow, step.q, s.cur, want)
+  full = want & ~added
+  cur = jnp.where(added, slot, s.cur)
+  steps = s.steps + 1
+  end = ~step.ok | step.reached | full | (steps >= cfg.max_extend_steps)
+  solved = active & joined
+  link = jnp.where(s.grow == 0, jnp.stack([cur, s.target_slot]),
+                   jnp.stack([s.target_slot, cur]))
+  pick = lambda new, old: jnp.where(active, new, old)
+  status = jnp.where(solved, Status.SOLVED, jnp.where(full, Status.FULL, s.status))
+  return s.replace(
+      trees=trees, status=status.astype(jnp.int32), cur=pick(cur, s.cur),
+      steps=pick(steps, s.steps), fresh=pick(end, s.fresh),
+      phase=pick(jnp.where(end, 1 - s.phase, s.phase), s.phase),
+      link=jnp.where(solved, link, s.link))
+
+
+def _tick(fns: ConstrainedFns, cfg: CBiRRTConfig, params_axes: Any,
+          s: PlanState, params: Any, lower: jax.Array, upper: jax.Array,
+          max_iters: jax.Array) -> PlanState:
+  """Batch (B,) state -> state after one constrained step of every running problem."""
+  vmap = lambda f, *axes: jax.vmap(functools.partial(f, fns, cfg), in_axes=axes)
+  need = (s.status == Status.TIMEOUT) & s.fresh
+  largest = jnp.max(jnp.where(need, jnp.max(s.trees.size, axis=-1), 0))
+  search = _bucket(tree_lib.search_limits(cfg.capacity), largest)
+  s = vmap(_begin, 0, params_axes, None, None, 0, None)(
+      s, params, lower, upper, max_iters, search)
+  step, segments = vmap(_propose_tick, 0, params_axes, None, None)(
+      s, params, lower, upper)
+  # +1: a float rounding apart from edge_points' own count must not pick a
+  # size too small (that would make the verdict depend on the batch).
+  edge = _bucket(_edge_limits(cfg), jnp.max(segments) + 1)
+  return vmap(_commit, 0, 0, params_axes, None, None, None)(
+      s, step, params, lower, upper, edge)
+
+
+def _bucket(limits: tuple[int, ...], need: jax.Array) -> jax.Array:
+  """-> index () of the first limit >= need (the last one if none is)."""
+  return jnp.minimum(jnp.searchsorted(jnp.asarray(limits), need),
+                     len(limits) - 1).astype(jnp.int32)
+
+
+def _steer(fns: ConstrainedFns, cfg: CBiRRTConfig, q_from: jax.Array,
+           q_to: jax.Array, enabled: jax.Array, params: Any, lower: jax.Array,
+           upper: jax.Array) -> tuple[jax.Array, jax.Array, jax.Array]:
+  """q_from (n,), q_to (n,) on the manifold -> path.SteerFn's (seg (S, n), k (), reached ())."""
+  num = cfg.max_extend_steps
+  seg = jnp.zeros((num,) + q_from.shape, q_from.dtype)
+
+  def body(c):
+    k, q, _, _, seg = c
+    step = _step(fns, cfg, q, q_to, jnp.bool_(True), params, lower, upper)
+    keep = step.moved & ~step.reached
+    seg = seg.at[jnp.where(keep, k, num)].set(step.q, mode="drop")
+    k = k + keep.astype(jnp.int32)
+    return k, jnp.where(keep, step.q, q), keep & (k < num), step.reached, seg
+
+  k, _, _, reached, seg = jax.lax.while_loop(
+      lambda c: c[2], body, (jnp.int32(0), q_from, enabled, jnp.bool_(False), seg))
+  return seg, k, reached
+
+
+# -------------------------------------------------------- jitted programs ---
+
+
+def _take(params: Any, idx: jax.Array, params_axes: Any) -> Any:
+  """Rows idx of the batched leaves of params (leaves with axis None are shared)."""
+  return jax.tree.map(
+      lambda ax, sub: sub if ax is None else jax.tree.map(lambda x: x[idx], sub),
+      params_axes, params, is_leaf=lambda x: x is None)
+
+
+@functools.partial(jax.jit, static_argnames=("fns", "cfg", "params_axes"))
+def _init_batch(fns, cfg, params_axes, starts, goals, keys, params, lower, upper):
+  return jax.vmap(functools.partial(_init, fns, cfg),
+                  in_axes=(0, 0, 0, params_axes, None, None))(
+                      starts, goals, keys, params, lower, upper)
+
+
+@functools.partial(jax.jit, static_argnames=("fns", "cfg", "params_axes"),
+                   donate_argnames=("state",))
+def _advance(fns, cfg, params_axes, state, params, lower, upper, max_iters,
+             num_ticks):
+  """Advances every running problem by up to num_ticks constrained steps."""
+
+  def cond(c):
+    return (c[0] < num_ticks) & jnp.any(c[1].status == Status.TIMEOUT)
+
+  def body(c):
+    return c[0] + 1, _tick(fns, cfg, params_axes, c[1], params, lower, upper,
+                           max_iters)
+
+  return jax.lax.while_loop(cond, body, (jnp.int32(0), state))[1]
+
+
+@functools.partial(jax.jit, static_argnames=("fns", "cfg", "params_axes"))
+def _paths(fns, cfg, params_axes, state, params, lower, upper):
+  """-> node paths (B, 2C, n) and counts (B,) (0 where unsolved), shortcut."""
+
+  def one(s, params):
+    path, count = path_lib.extract(s.trees, s.link)
+    count = jnp.where(s.status == Status.SOLVED, count, 0)
+    if cfg.shortcut_iters > 0:
+      steer = functools.partial(_steer, fns, cfg, params=params, lower=lower,
+                                upper=upper)
+      path, count = path_lib.shortcut(path, count, jax.random.fold_in(s.key, 1),
+                                      steer, cfg.shortcut_iters)
+    return path, count
+
+  return jax.vmap(one, in_axes=(0, params_axes))(state, params)
+
+
+@functools.partial(jax.jit, static_argnames=("fns", "cfg", "params_axes"))
+def _densify(fns, cfg, params_axes, qa, qb, owner, params, lower, upper):
+  """qa (E, n), qb (E, n), owner (E,) -> edge points (E, M, n), segments (E,), valid (E,)."""
+  points, segments, valid = jax.vmap(
+      lambda a, b, p: _edge(fns, cfg, a, b, p, lower, upper, 1.0),
+      in_axes=(0, 0, params_axes))(
+          qa, qb, _take(params, owner, params_axes))
+  return points[:, :-1], segments, valid
+
+
+# ------------------------------------------------------------------- host ---
+
+
+def _problem_keys(key: jax.Array, num: int) -> jax.Array:
+  """One key or (B,) keys (typed or raw uint32) -> raw keys (B, 2)."""
+  if jnp.issubdtype(key.dtype, jax.dtypes.prng_key):
+    key = jax.random.key_data(key)
+  if key.ndim == 1:
+    key = jax.random.split(key, num)
+  if key.shape[0] != num:
+    raise ValueError(f"need one key or {num} keys, got shape {key.shape}")
+  return key
+
+
+def _densify_edges(static, qa: np.ndarray, qb: np.ndarray, owner: np.ndarray,
+                   params, lower, upper) -> tuple[np.ndarray, ...]:
+  """qa (E, n), qb (E, n), owner (E,) -> host (points (E, M, n), segments (E,), valid (E,))."""
+  out = []
+  for lo in range(0, len(owner), _DENSIFY_CHUNK):
+    sl = slice(lo, lo + _DENSIFY_CHUNK)
+    pad = lambda x: np.concatenate(  # one compiled shape: repeat the first edge
+        [x[sl], np.repeat(x[:1], _DENSIFY_CHUNK - len(x[sl]), 0)])
+    out.append(jax.device_get(_densify(*static, pad(qa), pad(qb), pad(owner),
+                                       params, lower, upper)))
+  return tuple(np.concatenate([c[i] for c in out])[:len(owner)]
+               for i in range(3))
+
+
+def _postprocess(static, state, params, lower, upper, status
+                 ) -> tuple[list[np.ndarray], np.ndarray]:
+  """-> densified paths (B ragged (L_b, n)) and status with REJECTED applied."""
+  node_paths, counts = jax.device_get(
+      _paths(*static, state, params, lower, upper))
+  paths = [np.zeros((0, node_paths.shape[-1]), node_paths.dtype)
+           for _ in range(len(counts))]
+  solved = np.flatnonzero(counts >= 2)
+  if not len(solved):
+    return paths, status
+  points, segments, valid = _densify_edges(
+      static, np.concatenate([node_paths[b, :counts[b] - 1] for b in solved]),
+      np.concatenate([node_paths[b, 1:counts[b]] for b in solved]),
+      np.repeat(solved, counts[solved] - 1).astype(np.int32),
+      params, lower, upper)
+  status = status.copy()
+  first = 0
+  for b in solved:
+    edges = slice(first, first + counts[b] - 1)
+    first = edges.stop
+    if not valid[edges].all():
+      status[b] = Status.REJECTED
+      continue
+    paths[b] = np.concatenate(
+        [p[:s] for p, s in zip(points[edges], segments[edges])]
+        + [node_paths[b, counts[b] - 1][None]])
+  return paths, status
+
+
+def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
+         goals: jax.Array, params: Any, lower: jax.Array, upper: jax.Array,
+         key: jax.Array, *, time_limit: float = 100.0,
+         max_iters: int | np.ndarray | None = None, params_axes: Any = 0,
+         target_chunk_s: float = 0.05,
+         progress: Callable[[Progress], None] | None = None) -> PlanResult:
+  """starts (B, n), goals (B, n), params (B, ...), lower (n,), upper (n,), key -> PlanResult.
+
+  Args:
+    fns: the problem's project / valid / residual functions.
+    cfg: planner settings.
+    starts, goals: on the manifold, valid; paths begin / end exactly there.
+    params: per-problem pytree handed to ``fns``; leading axis B on the leaves
+      that ``params_axes`` maps to 0 (``params_axes=None``: shared by all).
+    lower, upper: joint limits; samples are drawn uniformly between them.
+    key: one PRNG key (split into B) or B keys; problem b's result depends
+      only on its key, start, goal and params.
+    time_limit: wall-clock seconds for the search (compilation excluded),
+      checked between chunks; a chunk is sized to ``target_chunk_s``.
+    max_iters: per-problem iteration budget (int or (B,)); None: unlimited.
+    progress: called with a ``Progress`` after every chunk.
+
+  Returns:
+    A ``PlanResult``: per problem success, status, time, iterations, tree
+    sizes, the densified path (first waypoint == start, last == goal, as
+    given) and its joint-space length.
+  """
+  starts, goals = jnp.asarray(starts), jnp.asarray(goals)
+  lower = jnp.asarray(lower, starts.dtype)
+  upper = jnp.asarray(upper, starts.dtype)
+  num = starts.shape[0]
+  if starts.ndim != 2 or goals.shape != starts.shape or lower.shape != starts.shape[1:]:
+    raise ValueError(f"starts/goals must be (B, n) and limits (n,); got "
+                     f"{starts.shape}, {goals.shape}, {lower.shape}")
+  keys = _problem_keys(key, num)
+  budget = np.iinfo(np.int32).max if max_iters is None else max_iters
+  budget = jnp.broadcast_to(jnp.asarray(budget, jnp.int32), (num,))
+  static = (fns, cfg, params_axes)
+
+  state = _init_batch(*static, starts, goals, keys, params, lower, upper)
+  # Compile every program before the clock starts.
+  jax.block_until_ready(_paths(*static, state, params, lower, upper))
+  one = np.asarray(starts[:1])
+  _densify_edges(static, one, one, np.zeros(1, np.int32), params, lower, upper)
+  state = _advance(*static, state, params, lower, upper, budget, 0)
+  status = np.asarray(state.status)
+  time_s = np.full(num, np.nan)
+  ticks, sec_per_tick = cfg.steps_per_chunk, None
+  start_time = time.perf_counter()
+  elapsed = 0.0
+  while (status == Status.TIMEOUT).any() and elapsed < time_limit:
+    if sec_per_tick is not None:  # size the chunk to the target and the limit
+      left = max(time_limit - elapsed, 0.0)
+      ticks = int(np.clip(min(target_chunk_s, left) / sec_per_tick, 1, 1 << 16))
+    chunk_start = time.perf_counter()
+    state = _advance(*static, state, params, lower, upper, budget, ticks)
+    status, iterations = jax.device_get((state.status, state.iteration))
+    now = time.perf_counter()
+    sec_per_tick = (now - chunk_start) / ticks
+    elapsed = now - start_time
+    time_s[(status == Status.SOLVED) & np.isnan(time_s)] = elapsed
+    if progress is not None:
+      progress(Progress(elapsed, status, iterations))
+
+  post_start = time.perf_counter()
+  paths, status = _postprocess(static, state, params, lower, upper,
+                               np.asarray(status))
+  success = status == Status.SOLVED
+  lengths = np.array([np.linalg.norm(np.diff(p.astype(np.float64), axis=0),
+                                     axis=-1).sum() if s else np.nan
+                      for p, s in zip(paths, success)])
+  return PlanResult(
+      success=success, status=status, time_s=np.where(success, time_s, np.nan),
+      iterations=np.asarray(state.iteration), tree_sizes=np.asarray(state.trees.size),
+      paths=paths, path_length=lengths, elapsed_s=elapsed,
+      postprocess_s=time.perf_counter() - post_start)

@@ -1,0 +1,267 @@
+"""CBiRRT on toy manifolds, checked by an independent float64 NumPy checker.
+
+The checker knows each toy's constraint and TRUE obstacles (no collision
+margin) in closed form and shares no code with the planner.
+"""
+
+import dataclasses
+import time
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+import pytest
+
+from jaxconn.planning import cbirrt, toy
+from jaxconn.planning import path as path_lib
+from jaxconn.planning import tree as tree_lib
+
+TOL = 1e-3  # planning tolerance on the constraint residual
+CFG = cbirrt.CBiRRTConfig(capacity=512, shortcut_iters=10)
+LIM3 = np.full(3, 1.2, np.float32)
+LIM2 = np.full(2, 1.5, np.float32)
+
+
+# ----------------------------------------------------- independent checker ---
+
+
+def sphere_residual(p):
+  return np.linalg.norm(p, axis=-1) - 1.0
+
+
+def torus_residual(p):
+  rho = np.hypot(p[..., 0], p[..., 1])
+  return np.hypot(rho - toy.TORUS_R, p[..., 2]) - toy.TORUS_r
+
+
+def band_hit(half_height, gap):
+  def hit(p):
+    in_gap = (p[..., 0] > 0) & (np.abs(p[..., 1]) < gap)
+    return (np.abs(p[..., 2]) < half_height) & ~in_gap
+  return hit
+
+
+def box_hit(lo, hi):
+  return lambda p: np.all((p > lo) & (p < hi), axis=-1)
+
+
+def check_path(path, start, goal, residual, hit, lower, upper,
+               resolution=CFG.edge_resolution, fine=8):
+  """Asserts that path (L, n) is a valid densified path from start to goal."""
+  path = np.asarray(path, np.float64)
+  assert path.ndim == 2 and len(path) >= 2
+  np.testing.assert_array_equal(path[0], np.asarray(start, np.float64))
+  np.testing.assert_array_equal(path[-1], np.asarray(goal, np.float64))
+  gaps = np.linalg.norm(np.diff(path, axis=0), axis=-1)
+  assert gaps.max() <= resolution, gaps.max()
+  t = np.linspace(0.0, 1.0, fine + 1)[:, None, None]
+  pts = (path[:-1] + t * (path[1:] - path[:-1])).reshape(-1, path.shape[1])
+  assert np.abs(residual(pts)).max() < TOL
+  assert not hit(pts).any()
+  assert np.all(pts >= lower) and np.all(pts <= upper)
+
+
+# ----------------------------------------------------------------- helpers ---
+
+
+def sphere_problems(gaps, half_height=0.2):
+  """North cap -> south cap problems, one per corridor half-width in gaps."""
+  num = len(gaps)
+  starts, goals, _ = toy.sphere_batch(num, gap=0.0, half_height=half_height)
+  scene = toy.SphereScene(
+      half_height=jnp.full((num,), half_height, jnp.float32),
+      gap=jnp.asarray(gaps, jnp.float32), margin=jnp.full((num,), 0.01))
+  return starts, goals, scene
+
+
+def plan_sphere(gaps, key=0, **kw):
+  starts, goals, scene = sphere_problems(gaps)
+  keys = jax.random.split(jax.random.key(key), len(gaps))
+  return starts, goals, cbirrt.plan(
+      toy.SPHERE, kw.pop("cfg", CFG), starts, goals, scene, -LIM3, LIM3,
+      keys, **kw)
+
+
+def plan_checked(fns, residual, starts, goals, lo, hi, lim, key, max_iters):
+  """Plans around one box obstacle per problem; all must succeed and check."""
+  num = len(starts)
+  scene = toy.BoxScene(lo=jnp.tile(lo, (num, 1)), hi=jnp.tile(hi, (num, 1)),
+                       margin=jnp.full((num,), 0.01))
+  res = cbirrt.plan(fns, CFG, starts, goals, scene, -lim, lim,
+                    jax.random.key(key), max_iters=max_iters)
+  assert res.success.all(), res.status
+  for b in range(num):
+    check_path(res.paths[b], starts[b], goals[b], residual, box_hit(lo, hi),
+               -lim, lim)
+  return res
+
+
+# ------------------------------------------------------------------- tests ---
+
+
+def test_sphere_band_with_gap_solved_and_valid():
+  starts, goals, res = plan_sphere([0.3, 0.3, 0.2, 0.2], max_iters=3000)
+  assert res.success.all(), res.status
+  for b in range(4):
+    check_path(res.paths[b], starts[b], goals[b], sphere_residual,
+               band_hit(0.2, [0.3, 0.3, 0.2, 0.2][b]), -LIM3, LIM3)
+    assert np.isclose(res.path_length[b],
+                      np.linalg.norm(np.diff(res.paths[b], axis=0), axis=1).sum())
+  assert np.all(res.time_s > 0) and np.all(res.iterations > 0)
+  assert res.path_len.tolist() == [len(p) for p in res.paths]
+  padded = res.padded_paths()
+  assert padded.shape == (4, res.path_len.max(), 3)
+
+
+def test_sphere_wall_fails_within_budget():
+  # gap 0: the band splits the sphere into two caps; no path exists.
+  _, _, res = plan_sphere([0.0, 0.0, 0.0, 0.0], max_iters=300)
+  assert not res.success.any()
+  assert all(len(p) == 0 for p in res.paths)
+  assert np.isnan(res.path_length).all() and np.isnan(res.time_s).all()
+  assert set(res.status.tolist()) <= {cbirrt.Status.BUDGET, cbirrt.Status.FULL}
+  assert np.all(res.iterations <= 300)
+
+
+def test_deterministic_and_batch_independent():
+  gaps = [0.3, 0.0, 0.2, 0.3]
+  keys = jax.random.split(jax.random.key(7), 4)
+  starts, goals, scene = sphere_problems(gaps)
+  run = lambda idx: cbirrt.plan(
+      toy.SPHERE, CFG, starts[idx], goals[idx],
+      jax.tree.map(lambda x: x[idx], scene), -LIM3, LIM3, keys[idx],
+      max_iters=200)
+  full = np.arange(4)
+  a, b = run(full), run(full)
+  # The same problems in another order and batch: per-problem results agree.
+  perm = np.array([3, 1, 2, 0])
+  c = run(perm)
+  single = run(np.array([2]))  # batch of one: its own compiled program
+  for r, order in ((b, full), (c, perm), (single, [2])):
+    np.testing.assert_array_equal(r.status, a.status[order])
+    np.testing.assert_array_equal(r.iterations, a.iterations[order])
+    np.testing.assert_array_equal(r.tree_sizes, a.tree_sizes[order])
+    for i, j in enumerate(order):
+      np.testing.assert_array_equal(r.paths[i], a.paths[j])
+
+
+def test_solved_problems_stop_consuming_iterations():
+  # Easy problems next to an impossible one: theirs match a run without it.
+  _, _, mixed = plan_sphere([0.3, 0.0, 0.3, 0.3], max_iters=400)
+  _, _, easy = plan_sphere([0.3, 0.3, 0.3, 0.3], max_iters=400)
+  assert mixed.status[1] in (cbirrt.Status.BUDGET, cbirrt.Status.FULL)
+  for b in (0, 2, 3):
+    assert mixed.success[b] and mixed.iterations[b] < 400
+    assert mixed.iterations[b] == easy.iterations[b]
+    np.testing.assert_array_equal(mixed.paths[b], easy.paths[b])
+
+
+def test_time_limit_honoured():
+  # Trees large enough not to fill within the limit: the clock stops the
+  # impossible problems, the possible one is solved on the way.
+  cfg = dataclasses.replace(CFG, capacity=4096)
+  plan_sphere([0.3] * 4, cfg=cfg, max_iters=3000)  # compile everything first
+  t0 = time.perf_counter()
+  _, _, res = plan_sphere([0.0, 0.0, 0.3, 0.0], time_limit=0.3, cfg=cfg)
+  wall = time.perf_counter() - t0
+  assert res.status.tolist() == [cbirrt.Status.TIMEOUT, cbirrt.Status.TIMEOUT,
+                                 cbirrt.Status.SOLVED, cbirrt.Status.TIMEOUT]
+  assert 0.3 <= res.elapsed_s < 0.45, res.elapsed_s
+  assert wall < res.elapsed_s + 0.5
+  assert res.time_s[2] <= res.elapsed_s
+  assert np.all(res.iterations[[0, 1, 3]] > res.iterations[2])
+
+
+def test_circle_goes_around_the_box():
+  # The box blocks the top of the circle: the path must pass through y < 0.
+  lo, hi = np.array([-0.3, 0.7], np.float32), np.array([0.3, 1.3], np.float32)
+  ang = np.array([np.pi / 6, 5 * np.pi / 6])
+  start = np.stack([np.cos(ang), np.sin(ang)], -1).astype(np.float32)
+  starts, goals = start[:1].repeat(2, 0), start[1:].repeat(2, 0)
+  res = plan_checked(toy.CIRCLE, sphere_residual, starts, goals, lo, hi, LIM2,
+                     key=1, max_iters=500)
+  for b in range(2):
+    assert res.paths[b][:, 1].min() < -0.9
+    # Around the bottom: 240 degrees of arc (densified chords are shorter).
+    assert 4 * np.pi / 3 * 0.99 < res.path_length[b] < 4 * np.pi / 3 * 1.01
+
+
+def test_torus_with_newton_projection():
+  lo, hi = np.array([-1.5, -0.2, -0.5], np.float32), np.array(
+      [-0.5, 0.2, 0.1], np.float32)
+  starts = np.stack([toy.torus_point(0.0, 0.5), toy.torus_point(0.0, -2.0)])
+  goals = np.stack([toy.torus_point(np.pi, 0.5), toy.torus_point(2.5, 1.0)])
+  plan_checked(toy.TORUS, torus_residual, starts, goals, lo, hi,
+               np.full(3, 1.5, np.float32), key=2, max_iters=2000)
+
+
+def test_invalid_start_is_reported():
+  starts, goals, scene = sphere_problems([0.3] * 4)
+  starts = starts.copy()
+  starts[1] = [0.0, 0.0, 0.5]  # off the sphere
+  starts[2] = toy.sphere_point(0.0, np.pi)  # inside the band
+  res = cbirrt.plan(toy.SPHERE, CFG, starts, goals, scene, -LIM3, LIM3,
+                    jax.random.key(0), max_iters=3000)
+  assert res.status.tolist()[1:3] == [cbirrt.Status.INVALID] * 2
+  assert res.iterations[1] == 0 and res.iterations[2] == 0
+  assert res.success[[0, 3]].all()
+
+
+def test_pair_grid_plans_all_pairs_of_one_scene():
+  s = np.stack([toy.sphere_point(1.2, a) for a in (0.0, 2.0)])
+  g = np.stack([toy.sphere_point(-1.2, a) for a in (0.5, -1.0)])
+  starts, goals = cbirrt.pair_grid(jnp.asarray(s), jnp.asarray(g))
+  assert starts.shape == (4, 3)
+  np.testing.assert_array_equal(starts[1], s[0])
+  np.testing.assert_array_equal(goals[1], g[1])
+  scene = toy.SphereScene(half_height=jnp.float32(0.2), gap=jnp.float32(0.3),
+                          margin=jnp.float32(0.01))  # one scene, shared
+  res = cbirrt.plan(toy.SPHERE, CFG, starts, goals, scene, -LIM3, LIM3,
+                    jax.random.key(3), max_iters=3000, params_axes=None)
+  assert res.success.all(), res.status
+  for b in range(4):
+    check_path(res.paths[b], starts[b], goals[b], sphere_residual,
+               band_hit(0.2, 0.3), -LIM3, LIM3)
+
+
+def test_bad_shapes_raise():
+  with pytest.raises(ValueError):
+    cbirrt.plan(toy.SPHERE, CFG, np.zeros((2, 3)), np.zeros((3, 3)), None,
+                -LIM3, LIM3, jax.random.key(0))
+
+
+def test_tree_add_nearest_branch_and_capacity():
+  trees = tree_lib.init(jnp.zeros(2), jnp.ones(2), capacity=4)
+  trees, a, ok_a = tree_lib.add(trees, 0, jnp.array([0.5, 0.0]), 0, True)
+  trees, b, ok_b = tree_lib.add(trees, 0, jnp.array([0.9, 0.1]), a, True)
+  trees, _, ok_off = tree_lib.add(trees, 0, jnp.array([9.0, 9.0]), b, False)
+  assert (int(a), int(b), bool(ok_a), bool(ok_b), bool(ok_off)) == (1, 2, True, True, False)
+  assert int(tree_lib.nearest(trees, 0, jnp.array([1.0, 0.0]))) == 2
+  assert int(tree_lib.nearest(trees, 1, jnp.array([0.0, 0.0]))) == 0
+  assert int(tree_lib.nearest_within(trees, 0, jnp.array([0.4, 0.0]), (2, 4), 1)) == 1
+  nodes, count = tree_lib.branch(trees, 0, b)
+  np.testing.assert_array_equal(
+      nodes[:int(count)], np.array([[0.9, 0.1], [0.5, 0.0], [0, 0]], np.float32))
+  trees, _, ok = tree_lib.add(trees, 0, jnp.array([2.0, 2.0]), b, True)
+  trees, _, full = tree_lib.add(trees, 0, jnp.array([3.0, 3.0]), b, True)
+  assert bool(ok) and not bool(full) and int(trees.size[0]) == 4
+
+
+def test_shortcut_and_splice_in_the_plane():
+  # A zig-zag in R^2 whose every shortcut is admissible: the result is
+  # shorter, keeps both ends and only ever drops waypoints.
+  zig = np.array([[0, 0], [1, 1], [2, 0], [3, 1], [4, 0], [5, 1]], np.float32)
+  path = jnp.zeros((8, 2)).at[:6].set(zig)
+  steer = lambda a, b, on: (jnp.zeros((3, 2)), jnp.int32(0), on)
+  short, count = jax.jit(path_lib.shortcut, static_argnums=(3, 4))(
+      path, jnp.int32(6), jax.random.key(0), steer, 20)
+  count = int(count)
+  assert 2 <= count < 6
+  np.testing.assert_array_equal(short[0], zig[0])
+  np.testing.assert_array_equal(short[count - 1], zig[-1])
+  assert {tuple(p) for p in np.asarray(short[:count])} <= {tuple(p) for p in zig}
+  assert path_lib.polyline_length(short, count) < path_lib.polyline_length(path, 6)
+  seg = jnp.array([[7.0, 7.0], [8.0, 8.0], [0.0, 0.0]])
+  spliced, n = path_lib.splice(path, jnp.int32(6), 1, 4, seg, 2)
+  np.testing.assert_array_equal(
+      spliced[:int(n)], [[0, 0], [1, 1], [7, 7], [8, 8], [4, 0], [5, 1]])
