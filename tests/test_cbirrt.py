@@ -161,9 +161,15 @@ def test_time_limit_honoured():
   # impossible problems, the possible one is solved on the way.
   cfg = dataclasses.replace(CFG, capacity=4096)
   plan_sphere([0.3] * 4, cfg=cfg, max_iters=3000)  # compile everything first
+  seen = []
   t0 = time.perf_counter()
-  _, _, res = plan_sphere([0.0, 0.0, 0.3, 0.0], time_limit=0.3, cfg=cfg)
+  _, _, res = plan_sphere([0.0, 0.0, 0.3, 0.0], time_limit=0.3, cfg=cfg,
+                          progress=seen.append)
   wall = time.perf_counter() - t0
+  assert len(seen) >= 2 and seen[-1].elapsed_s == res.elapsed_s
+  assert np.all(np.diff([p.elapsed_s for p in seen]) > 0)
+  np.testing.assert_array_equal(seen[-1].iterations, res.iterations)
+  assert np.all(res.steps >= res.iterations)
   assert res.status.tolist() == [cbirrt.Status.TIMEOUT, cbirrt.Status.TIMEOUT,
                                  cbirrt.Status.SOLVED, cbirrt.Status.TIMEOUT]
   assert 0.3 <= res.elapsed_s < 0.45, res.elapsed_s

@@ -145,6 +145,7 @@ class PlanState:
   grow: jax.Array         # () int32 tree grown by the current extension.
   cur: jax.Array          # () int32 slot (in tree `grow`) of the extension's end.
   steps: jax.Array        # () int32 steps taken by the current extension.
+  total_steps: jax.Array  # () int32 constrained steps taken in all.
   target: jax.Array       # (n,) the current extension's target.
   target_on: jax.Array    # () bool target is on the manifold (may be landed on).
   target_slot: jax.Array  # () int32 CONNECT: target's slot in tree 1 - grow.
@@ -165,6 +166,7 @@ class PlanResult:
   status: np.ndarray       # (B,) int Status.
   time_s: np.ndarray       # (B,) s from search start until seen solved; NaN if not.
   iterations: np.ndarray   # (B,) iterations used.
+  steps: np.ndarray        # (B,) constrained steps (projection + edge check) taken.
   tree_sizes: np.ndarray   # (B, 2) nodes in the start / goal tree.
   paths: list[np.ndarray]  # B arrays (L_b, n): densified path; (0, n) on failure.
   path_length: np.ndarray  # (B,) joint-space length of paths[b] (2-norm); NaN on failure.
@@ -308,7 +310,8 @@ def _init(fns: ConstrainedFns, cfg: CBiRRTConfig, start: jax.Array,
       trees=tree_lib.init(start, goal, cfg.capacity), key=key,
       status=jnp.where(ok, Status.TIMEOUT, Status.INVALID).astype(jnp.int32),
       iteration=zero, phase=jnp.int32(_EXTEND), fresh=jnp.bool_(True),
-      grow=zero, cur=zero, steps=zero, target=start, target_on=jnp.bool_(True),
+      grow=zero, cur=zero, steps=zero, total_steps=zero, target=start,
+      target_on=jnp.bool_(True),
       target_slot=jnp.int32(-1), link=jnp.full((2,), -1, jnp.int32))
 
 
@@ -365,9 +368,12 @@ def _propose_tick(fns: ConstrainedFns, cfg: CBiRRTConfig, s: PlanState,
 def _commit(fns: ConstrainedFns, cfg: CBiRRTConfig, s: PlanState, step: _Step,
             params: Any, lower: jax.Array, upper: jax.Array,
             edge: jax.Array) -> PlanState:
-  """Tick phase 3: checks the step's edge (``_edge_limits(cfg)[edge]``
-  segments at most), adds the node, ends the extension where due and
-  joins the trees where CONNECT reached its target."""
+  """Tick phase 3: edge check, node insertion, end of extension, joining.
+
+  Checks the step's edge with at most ``_edge_limits(cfg)[edge]`` segments,
+  adds the node, ends the extension where due and joins the trees where
+  CONNECT reached its target.
+  """
   active = s.status == Status.TIMEOUT
   q = s.trees.nodes[s.grow, s.cur]
   branches = [
@@ -393,6 +399,7 @@ def _commit(fns: ConstrainedFns, cfg: CBiRRTConfig, s: PlanState, step: _Step,
   return s.replace(
       trees=trees, status=status.astype(jnp.int32), cur=pick(cur, s.cur),
       steps=pick(steps, s.steps), fresh=pick(end, s.fresh),
+      total_steps=s.total_steps + active.astype(jnp.int32),
       phase=pick(jnp.where(end, 1 - s.phase, s.phase), s.phase),
       link=jnp.where(solved, link, s.link))
 
@@ -570,7 +577,9 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
   Args:
     fns: the problem's project / valid / residual functions.
     cfg: planner settings.
-    starts, goals: on the manifold, valid; paths begin / end exactly there.
+    starts, goals: on the manifold and valid (the node checks, with
+      residual <= 0.999 * residual_tol; else INVALID); paths begin / end
+      exactly there.
     params: per-problem pytree handed to ``fns``; leading axis B on the leaves
       that ``params_axes`` maps to 0 (``params_axes=None``: shared by all).
     lower, upper: joint limits; samples are drawn uniformly between them.
@@ -632,6 +641,7 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
                       for p, s in zip(paths, success)])
   return PlanResult(
       success=success, status=status, time_s=np.where(success, time_s, np.nan),
-      iterations=np.asarray(state.iteration), tree_sizes=np.asarray(state.trees.size),
+      iterations=np.asarray(state.iteration), steps=np.asarray(state.total_steps),
+      tree_sizes=np.asarray(state.trees.size),
       paths=paths, path_length=lengths, elapsed_s=elapsed,
       postprocess_s=time.perf_counter() - post_start)

@@ -142,16 +142,17 @@ def _bench(batches, iters: int, capacity: int) -> None:
     t0 = time.perf_counter()
     res = cbirrt.plan(SPHERE, cfg, starts, goals, scene, -lim, lim,
                       jax.random.key(0), max_iters=iters, time_limit=600)
-    total = res.iterations.sum()
-    print(f"B={num:5d}: {total / res.elapsed_s:10.0f} iterations/s "
-          f"({total} in {res.elapsed_s:.2f} s; {time.perf_counter() - t0:.1f} s "
+    total, steps = res.iterations.sum(), res.steps.sum()
+    print(f"B={num:5d}: {total / res.elapsed_s:9.0f} iterations/s, "
+          f"{steps / res.elapsed_s:9.0f} steps/s ({total} iterations, {steps} "
+          f"steps in {res.elapsed_s:.2f} s; {time.perf_counter() - t0:.1f} s "
           f"with compilation; mean tree size {res.tree_sizes.mean():.0f})")
 
 
 if __name__ == "__main__":
   parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
   parser.add_argument("--batches", type=int, nargs="+", default=[1, 64, 1024])
-  parser.add_argument("--iters", type=int, default=200)
+  parser.add_argument("--iters", type=int, default=2000)
   parser.add_argument("--capacity", type=int, default=4096)
   args = parser.parse_args()
   _bench(args.batches, args.iters, args.capacity)
