@@ -5,10 +5,12 @@ n = 14 joints, manifold dim 6, feature dim 64::
   python -m jaxconn.train --config dual_fixed.py        # paper settings
   python -m jaxconn.train --config dual_fixed.py:quick  # CPU smoke run
 
-Full: training ~26 h on a 2-core CPU (target: 5 min on one H100), plus data
-and labels; writes a 627 KB bundle (default workdir runs/<name>). Quick:
-1-2 minutes of CPU training once data and labels exist; the loss falls over
-its 40 epochs. Layout, variants and expected results: config_utils.base_config.
+Full: training takes ~2.5 min on one H200 (measured 0.56 ms/step for
+dual_fixed; the target is 5 min on an H100) or ~20 h on a 2-core CPU, plus
+data generation and labelling; writes a 627 KB bundle (workdir runs/<name>).
+Quick: ~10 s of CPU training, 1-2 minutes with data and labels; the loss falls
+over its 40 epochs. Layout, variants and expected results:
+jaxconn.config_utils.base_config.
 """
 
 from jaxconn import config_utils

@@ -143,7 +143,8 @@ def base_config(
   """The layout every packaged config shares; ``arg`` 'quick' or None.
 
   Layout: ``task``, ``seed``; ``data`` (num_samples, mode, tol, chunk_size:
-  passed to jaxconn.data.ensure_dataset); ``data_dir`` ('' = the workdir);
+  passed to jaxconn.data.ensure_dataset); ``data_dir`` (datasets go to
+  <data_dir>/data; '' = the run's workdir: set it to share them);
   ``labels`` (overrides of jaxconn.labels.default_label_config());
   ``model`` (hidden, feature_dim, proj_hidden, proj_dim); ``train`` (epochs,
   batch_size, lr, tau, sigma, reproject, scale_weights [None = uniform],
@@ -151,7 +152,7 @@ def base_config(
   ``meta`` (dof, manifold_dim, variant: documentation and tests only).
 
   Full variant, the paper's settings (Sec. V): 50,000 samples; UMAP
-  n_neighbors (3, 5, 10, 20, 35, 50) x min_dist (0.1, 0.2) = 12 scales with
+  n_neighbors (3, 5, 10, 20, 50) x min_dist (0.1, 0.2) = 10 scales with
   n_components = manifold dim; HDBSCAN min_cluster_size 20, min_samples 10;
   a 4-layer 256-wide encoder (~600 KB exported); Adam 1e-4, batch 1024, 5,000
   epochs, tau 0.07, sigma 0.1. Expected: the features keep the pseudo-label
@@ -159,7 +160,8 @@ def base_config(
   whose nearest feature-space neighbour has the same label) close to 1 at
   the coarse scales and above knn_agreement_joint.
 
-  ``:quick`` variant, a 1-2 minute CPU run: 3,000 samples, n_neighbors
+  ``:quick`` variant, a CPU smoke run (~10 s of training; 1-2 minutes with
+  data and labels): 3,000 samples, n_neighbors
   (10, 30) x min_dist (0.1, 0.2) = 4 scales, 40 epochs, batch 256, lr 1e-3.
   Expected: the loss falls over the 40 epochs. ``n`` (dof) is recorded in
   ``meta`` for documentation and tests; the dataset defines it.
@@ -176,7 +178,7 @@ def base_config(
       chunk_size=2048))
   config.data_dir = ""  # '' -> the run's workdir
   config.labels = ml_collections.ConfigDict(dict(
-      n_neighbors=(10, 30) if quick else (3, 5, 10, 20, 35, 50),
+      n_neighbors=(10, 30) if quick else (3, 5, 10, 20, 50),
       min_dist=(0.1, 0.2),
       n_components=manifold_dim,
       min_cluster_size=20,

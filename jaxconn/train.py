@@ -43,7 +43,7 @@ import ml_collections
 import numpy as np
 import optax
 import orbax.checkpoint as ocp
-from absl import app, flags
+from absl import app, flags, logging
 from tqdm.auto import tqdm
 
 from jaxconn import config_utils, query
@@ -129,35 +129,25 @@ def epoch_permutation(seed: int, epoch: int, n: int) -> np.ndarray:
 # Pipeline stages (host side).
 
 
-def _load_dataset(config: ml_collections.ConfigDict,
-                  workdir: pathlib.Path) -> dict[str, Any]:
+def _load_dataset(config: ml_collections.ConfigDict, workdir: pathlib.Path,
+                  progress: bool) -> dict[str, Any]:
+  """Swiss roll, or the task's dataset under <data_dir or workdir>/data."""
   if config.task == "swissroll":
     from jaxconn import swissroll  # pylint: disable=g-import-not-at-top
     return swissroll.make_dataset(config.data.num_samples, config.seed)
   from jaxconn import data  # pylint: disable=g-import-not-at-top
-  path = data.ensure_dataset(config.task, config.data,
-                             config.data_dir or workdir)
+  path = data.ensure_dataset(config.task, config.data.to_dict(),
+                             config.data_dir or workdir, progress=progress,
+                             seed=config.seed)
   return data.load_dataset(path)
 
 
-def _label_config(config: ml_collections.ConfigDict):
+def _compute_labels(config, q, workdir, progress):
+  """config.labels overrides jaxconn.labels.default_label_config()."""
   from jaxconn import labels  # pylint: disable=g-import-not-at-top
-  cfg = labels.default_label_config()
-  unknown = sorted(set(config.labels) - set(cfg))
-  if unknown:
-    raise KeyError(f"config.labels has keys {unknown} that "
-                   f"jaxconn.labels.default_label_config() does not know "
-                   f"({sorted(cfg)})")
-  with cfg.unlocked(), cfg.ignore_type():
-    for k, v in config.labels.items():
-      cfg[k] = v
-  return cfg
-
-
-def _compute_labels(config, q, workdir):
-  from jaxconn import labels  # pylint: disable=g-import-not-at-top
-  return labels.compute_labels(q, _label_config(config),
-                               cache_dir=workdir / "labels", seed=config.seed)
+  return labels.compute_labels(q, config.labels.to_dict(),
+                               cache_dir=workdir / "labels", seed=config.seed,
+                               progress=progress)
 
 
 def _label_array(labelset: Any, num: int) -> tuple[np.ndarray, list]:
@@ -351,14 +341,14 @@ def train_and_evaluate(
   _write_config(config, workdir)
 
   if dataset is None:
-    dataset = _load_dataset(config, workdir)
+    dataset = _load_dataset(config, workdir, progress)
   q = np.asarray(dataset["q"], np.float32)
   nullspace = np.asarray(dataset["nullspace"], np.float32)
   num, n = q.shape
   if nullspace.shape[:2] != (num, n):
     raise ValueError(f"nullspace {nullspace.shape} does not match q {q.shape}")
   if labels is None:
-    labels = _compute_labels(config, q, workdir)
+    labels = _compute_labels(config, q, workdir, progress)
   labelset = labels
   y, scales = _label_array(labels, num)
   weights = losses.scale_weights(len(y), tc.scale_weights)
@@ -511,13 +501,18 @@ def _default_workdir(spec: str) -> str:
 def main(argv):
   if len(argv) > 1:
     raise app.UsageError(f"unexpected arguments {argv[1:]}")
+  if not flags.FLAGS["verbosity"].present:  # Orbax logs every step at INFO
+    logging.set_verbosity(logging.WARNING)
   if _CONFIG.value is None:
     raise app.UsageError(
         "--config is required, e.g. --config dual_fixed.py:quick; packaged "
         f"configs: {config_utils.available_configs()}")
   workdir = _WORKDIR.value or _default_workdir(
       flags.FLAGS["config"].config_filename)
-  summary = train_and_evaluate(_CONFIG.value, workdir)
+  try:
+    summary = train_and_evaluate(_CONFIG.value, workdir)
+  except (CheckpointError, FloatingPointError) as e:  # message says the fix
+    sys.exit(f"jaxconn.train: {type(e).__name__}: {e}")
   json.dump(summary, sys.stdout, indent=2)
   print()
 

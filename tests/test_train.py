@@ -7,7 +7,6 @@ import types
 
 import jax
 import jax.numpy as jnp
-import ml_collections
 import numpy as np
 import pytest
 
@@ -149,11 +148,7 @@ def test_default_stages_swissroll_path(tmp_path, monkeypatch, capsys):
     seen.update(cfg=cfg, cache_dir=cache_dir, n=len(x))
     return types.SimpleNamespace(labels=LABELS, scales=((5, 0.1), (50, 0.1)))
 
-  fake_labels = types.SimpleNamespace(
-      default_label_config=lambda: ml_collections.ConfigDict(dict(
-          n_neighbors=(15,), min_dist=(0.1,), n_components=2,
-          min_cluster_size=5, min_samples=5, n_epochs=0)),
-      compute_labels=compute_labels)
+  fake_labels = types.SimpleNamespace(compute_labels=compute_labels)
   fake_swissroll = types.SimpleNamespace(
       make_dataset=lambda n, seed: dict(DATASET, component=LABELS[0]),
       plot_multiscale=lambda x, ls, path: pathlib.Path(path).write_text("png"),
@@ -167,8 +162,7 @@ def test_default_stages_swissroll_path(tmp_path, monkeypatch, capsys):
   summary = train.train_and_evaluate(config, tmp_path / "run", progress=False)
   assert seen["n"] == len(DATASET["q"])
   assert seen["cache_dir"] == tmp_path / "run" / "labels"
-  # config.labels overrides the defaults; keys it does not name are kept.
-  assert seen["cfg"].n_neighbors == (10, 50) and seen["cfg"].n_epochs == 0
+  assert seen["cfg"] == config.labels.to_dict()  # overrides of the defaults
   assert (tmp_path / "fig" / "swissroll.png").is_file()
   assert summary["ari_vs_components"] == [0.5, 1.0]
   assert summary["ari_coarse_mean"] == 1.0
