@@ -136,18 +136,22 @@ def _as_host(x: Any, what: str, n: int) -> np.ndarray:
   return a
 
 
-def _as_mask(mask: Any, shape: tuple[int, ...], what: str) -> np.ndarray:
+def _as_mask(mask: Any, shape: tuple[int, ...], what: str) -> np.ndarray | None:
+  """None (no mask) stays None; else a bool array of ``shape``."""
   if mask is None:
-    return np.ones(shape, bool)
+    return None
   m = np.asarray(mask)
   if m.shape != shape:
     raise ValueError(f"{what} must have shape {shape}, got {m.shape}")
   return m.astype(bool)
 
 
-def _closest_pair(fa: jax.Array, fb: jax.Array, smask: jax.Array,
-                  gmask: jax.Array) -> tuple[jax.Array, jax.Array, jax.Array]:
-  """(Q,S,d), (Q,G,d), (Q,S), (Q,G) -> i, j, ||fa_i - fb_j|| (each (Q,)).
+def _closest_pair(fa: jax.Array, fb: jax.Array, smask: jax.Array | None,
+                  gmask: jax.Array | None) -> jax.Array:
+  """(Q,S,d), (Q,G,d), (Q,S)|None, (Q,G)|None -> (Q, 3) [i, j, distance].
+
+  One float32 output, so the host fetches a single array (i and j are exact
+  in float32 below 2^24).
 
   The search uses ||a||^2 + ||b||^2 - 2 a.b (one matmul: 7x faster than
   explicit differences on a CPU at 100 x 100); the returned distance is then
@@ -156,11 +160,15 @@ def _closest_pair(fa: jax.Array, fb: jax.Array, smask: jax.Array,
   """
   sq = (jnp.sum(fa * fa, -1)[:, :, None] + jnp.sum(fb * fb, -1)[:, None, :]
         - 2 * jnp.einsum("qsd,qgd->qsg", fa, fb))
-  sq = jnp.where(smask[:, :, None] & gmask[:, None, :], sq, jnp.inf)
+  if smask is not None:
+    sq = jnp.where(smask[:, :, None], sq, jnp.inf)
+  if gmask is not None:
+    sq = jnp.where(gmask[:, None, :], sq, jnp.inf)
   k = jnp.argmin(sq.reshape(sq.shape[0], -1), axis=-1)
   i, j = k // fb.shape[1], k % fb.shape[1]
   rows = jnp.arange(fa.shape[0])
-  return i, j, jnp.linalg.norm(fa[rows, i] - fb[rows, j], axis=-1)
+  d = jnp.linalg.norm(fa[rows, i] - fb[rows, j], axis=-1)
+  return jnp.stack([i.astype(d.dtype), j.astype(d.dtype), d], axis=-1)
 
 
 class FeatureModel:
@@ -246,16 +254,21 @@ class FeatureModel:
       raise ValueError(f"query axis differs: starts {starts.shape[0]}, "
                        f"goals {goals.shape[0]}")
     lead = slice(0, 2) if batched else slice(1, 2)
-    sm = _as_mask(start_mask, starts.shape[lead], "start_mask").reshape(
-        starts.shape[:2])
-    gm = _as_mask(goal_mask, goals.shape[lead], "goal_mask").reshape(
-        goals.shape[:2])
-    for name, m in (("starts", sm), ("goals", gm)):
-      if not np.all(m.any(axis=-1)):
+    masks = []
+    for name, x, mask in (("starts", starts, start_mask),
+                          ("goals", goals, goal_mask)):
+      m = _as_mask(mask, x.shape[lead], f"{name[:-1]}_mask")
+      m = None if m is None else m.reshape(x.shape[:2])
+      empty = ~m.any(axis=-1) if m is not None else np.full(
+          x.shape[0], x.shape[1] == 0)
+      if empty.any():
         raise ValueError(f"{name}: empty or fully masked candidate set in "
-                         f"queries {np.flatnonzero(~m.any(axis=-1)).tolist()}")
-    i, j, score = jax.device_get(
-        self._select(self.variables, starts, goals, sm, gm, metric=metric))
+                         f"queries {np.flatnonzero(empty).tolist()}")
+      masks.append(m)
+    out = np.asarray(self._select(self.variables, starts, goals, *masks,
+                                  metric=metric))
+    i, j = out[:, 0].astype(np.int64), out[:, 1].astype(np.int64)
+    score = out[:, 2]
     if batched:
       return i, j, score
     return int(i[0]), int(j[0]), float(score[0])
