@@ -1,0 +1,99 @@
+"""Batched inverse kinematics for held-object poses (damped least squares with restarts).
+
+Given the object's world pose, every arm's tool target follows from the grasp (see
+`Task.tool_targets`), and all arms are solved jointly (their residuals are independent
+blocks). `solve` handles one seed; `solve_pose` adds restarts and picks distinct valid
+solutions; vmap over poses at the caller (see `solve_batch`).
+"""
+
+from __future__ import annotations
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+
+from jaxconn import constraints as cons
+
+
+def solve(task, target_pos, target_mat, q0, *, max_iters: int = 100, tol: float = 1e-5,
+          damping: float = 1e-4, max_step: float = 0.3):
+  """LM / DLS IK from one seed q0 (n,) -> (q (n,), |e| of the tool pose error).
+
+  Steps are clipped (inf-norm `max_step`) and the iterate is clamped to the joint limits.
+  """
+  lower = jnp.asarray(task.lower, q0.dtype)
+  upper = jnp.asarray(task.upper, q0.dtype)
+  fj = lambda q: task.ik_residual_and_jacobian(q, target_pos, target_mat)  # noqa: E731
+
+  def cond(s):
+    return (s[3] < max_iters) & (s[4] >= tol)
+
+  def body(s):
+    q, f, jac, i, _ = s
+    dq = cons.dls_step(f, jac, damping)
+    dq = dq * jnp.minimum(1.0, max_step / (jnp.max(jnp.abs(dq)) + 1e-12))
+    q = jnp.clip(q - dq, lower, upper)
+    f, jac = fj(q)
+    return q, f, jac, i + 1, jnp.linalg.norm(f)
+
+  f0, j0 = fj(q0)
+  q, _, _, _, e = jax.lax.while_loop(cond, body, (q0, f0, j0, jnp.asarray(0), jnp.linalg.norm(f0)))
+  return q, jnp.where(jnp.isfinite(e), e, jnp.inf)
+
+
+def distinct_mask(qs: jax.Array, valid: jax.Array, min_dist: float = 0.01, max_keep: int | None = None):
+  """Greedy first-come selection of valid rows pairwise > `min_dist` apart (2-norm). (R,n)->(R,)."""
+  r = qs.shape[0]
+  max_keep = r if max_keep is None else max_keep
+
+  def body(i, keep):
+    d = jnp.linalg.norm(qs - qs[i], axis=-1)
+    clash = jnp.any(keep & (d <= min_dist))
+    ok = valid[i] & ~clash & (jnp.sum(keep) < max_keep)
+    return keep.at[i].set(ok)
+
+  return jax.lax.fori_loop(0, r, body, jnp.zeros(r, bool))
+
+
+def solve_pose(task, key, obj_pos, obj_mat, *, restarts: int = 32, max_keep: int | None = None,
+               boxes=None, active=None, tol: float = 1e-5, constraint_tol: float = 1e-4,
+               max_iters: int = 100, min_dist: float = 0.01, margin: float = 0.0):
+  """IK for one object pose from `restarts` random seeds.
+
+  -> q (R, n), keep (R,) distinct valid solutions (limits, side check, collision-free in
+  the given scene boxes, constraint residual < constraint_tol), err (R,) pose errors.
+  """
+  tp, tm = task.tool_targets(obj_pos, obj_mat)
+  seeds = task.random_q(key, (restarts,))
+  qs, err = jax.vmap(lambda q0: solve(task, tp, tm, q0, max_iters=max_iters, tol=tol))(seeds)
+  valid = jax.vmap(lambda q: task.is_valid(q, boxes, active, margin))(qs)
+  cres = jax.vmap(lambda q: jnp.linalg.norm(task.residual(q)))(qs)
+  valid = valid & (err < tol * 1.0001) & (cres < constraint_tol)
+  return qs, distinct_mask(qs, valid, min_dist, max_keep), err
+
+
+def solve_many(task, key, obj_pos, obj_mat, boxes=None, active=None, *, restarts: int = 32,
+                max_keep: int | None = None, max_iters: int = 100):
+  """`solve_pose` over P poses: obj_pos (P, 3), obj_mat (P, 3, 3) -> q (P,R,n), keep (P,R), err (P,R)."""
+  keys = jax.random.split(key, obj_pos.shape[0])
+  return jax.vmap(lambda k, p, m: solve_pose(task, k, p, m, restarts=restarts, max_keep=max_keep,
+                                             boxes=boxes, active=active, max_iters=max_iters))(keys, obj_pos, obj_mat)
+
+
+solve_batch = jax.jit(solve_many, static_argnames=("task", "restarts", "max_keep", "max_iters"))
+solve_batch.__doc__ = "Jitted `solve_many` (task and sizes static)."
+
+
+def check_pose(obj_pos, obj_mat):
+  """Host-side validation of object poses: pos (..., 3), mat (..., 3, 3) rotation, finite."""
+  p, r = np.asarray(obj_pos, np.float64), np.asarray(obj_mat, np.float64)
+  if p.shape[-1:] != (3,) or r.shape[-2:] != (3, 3) or p.shape[:-1] != r.shape[:-2]:
+    raise ValueError(f"object poses need pos (..., 3) and mat (..., 3, 3) with the same batch shape; "
+                     f"got {p.shape} and {r.shape}")
+  if not (np.all(np.isfinite(p)) and np.all(np.isfinite(r))):
+    raise ValueError("object pose contains NaN or inf")
+  orth = np.abs(np.einsum("...ji,...jk->...ik", r, r) - np.eye(3)).max() if r.size else 0.0
+  if orth > 1e-4 or (r.size and np.any(np.linalg.det(r) < 0)):
+    raise ValueError(f"object rotation is not a proper rotation matrix (|R^T R - I| = {orth:.2e}); "
+                     "orthonormalise it first")
+  return p, r

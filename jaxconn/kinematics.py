@@ -1,0 +1,188 @@
+"""Batched forward kinematics and Jacobians for revolute trees, derived from an `mjx.Model`.
+
+`mjx.kinematics` is the reference device-side implementation but it is slow on a CPU (it
+walks the generic MuJoCo tree with scans and gathers). `Chain` extracts the same model's
+body offsets, joint axes and anchors once, on the host, and `fk` walks them as straight-line
+code: one configuration in, every body frame out. Batching is added by the caller with
+`jax.vmap`; see `bench/kinematics.py` for the measured difference (CPU and GPU).
+
+Precision: every product here is an explicit elementwise multiply-add, never a `dot`, so the
+result is exact float32 arithmetic on every backend (JAX's default matmul precision on NVIDIA
+GPUs is TF32, whose error, ~4e-4 m, is larger than the 1e-4 constraint tolerance).
+
+Frames: ``xpos`` (nbody, 3) and ``xmat`` (nbody, 3, 3) are world positions / rotations of the
+body frames (MuJoCo's ``data.xpos`` / ``data.xmat`` reshaped).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import jax
+import jax.numpy as jnp
+import mujoco
+import numpy as np
+
+
+def quat_to_mat_np(quat) -> np.ndarray:
+  """wxyz quaternion(s) (..., 4) -> rotation matrices (..., 3, 3), NumPy."""
+  quat = np.asarray(quat, np.float64)
+  q = quat / np.linalg.norm(quat, axis=-1, keepdims=True)
+  w, x, y, z = np.moveaxis(q, -1, 0)
+  return np.stack([
+      np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)], -1),
+      np.stack([2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)], -1),
+      np.stack([2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)], -1),
+  ], -2)
+
+
+def matmul3(a: jax.Array, b) -> jax.Array:
+  """(..., 3, 3) @ (..., 3, 3) as exact elementwise float arithmetic (no TF32)."""
+  return jnp.sum(a[..., :, :, None] * b[..., None, :, :], axis=-2)
+
+
+def matvec3(a: jax.Array, v) -> jax.Array:
+  """(..., 3, 3) @ (..., 3) as exact elementwise float arithmetic."""
+  return jnp.sum(a * v[..., None, :], axis=-1)
+
+
+def _axis_rotation(axis: np.ndarray, angle: jax.Array) -> jax.Array:
+  """Rotation (3, 3) by `angle` about the constant unit `axis` (Rodrigues)."""
+  k = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
+  aat = np.outer(axis, axis)
+  c, s = jnp.cos(angle), jnp.sin(angle)
+  return c * np.eye(3) + s * k + (1 - c) * aat
+
+
+@dataclasses.dataclass(frozen=True, eq=False)
+class Chain:
+  """Host-side (NumPy) description of a revolute kinematic tree; shapes per field.
+
+  Built once from an `mjx.Model` (or `mujoco.MjModel`) with `Chain.from_model`; closed over
+  as constants by the functions below (it is not a pytree, so it never becomes a tracer).
+  """
+  nq: int
+  parent: np.ndarray      # (nbody,) int, parent body id (world = 0)
+  body_pos: np.ndarray    # (nbody, 3) position in parent frame
+  body_mat: np.ndarray    # (nbody, 3, 3) rotation in parent frame
+  body_qadr: np.ndarray   # (nbody,) qpos address of the body's hinge, -1 if welded
+  jnt_axis: np.ndarray    # (nbody, 3) hinge axis in body frame (unused if welded)
+  jnt_pos: np.ndarray     # (nbody, 3) hinge anchor in body frame
+  site_body: np.ndarray   # (nsite,) body id
+  site_pos: np.ndarray    # (nsite, 3)
+  site_mat: np.ndarray    # (nsite, 3, 3)
+  geom_body: np.ndarray   # (ngeom,)
+  geom_pos: np.ndarray    # (ngeom, 3)
+  geom_mat: np.ndarray    # (ngeom, 3, 3)
+  ancestors: np.ndarray   # (nbody, nq) bool: hinge at qpos address j moves body b
+
+  @classmethod
+  def from_model(cls, model) -> "Chain":
+    """Extracts the tree of an `mjx.Model` or `mujoco.MjModel` (hinge joints only)."""
+    g = lambda name: np.asarray(getattr(model, name))  # noqa: E731
+    nbody = int(model.nbody)
+    jtype = g("jnt_type")
+    if np.any(jtype != mujoco.mjtJoint.mjJNT_HINGE):
+      raise ValueError("Chain supports hinge joints only; the model has other joint types.")
+    body_jntnum, body_jntadr = g("body_jntnum"), g("body_jntadr")
+    if np.any(body_jntnum > 1):
+      raise ValueError("Chain supports at most one hinge per body.")
+    qadr = np.full(nbody, -1, int)
+    axis = np.zeros((nbody, 3))
+    jpos = np.zeros((nbody, 3))
+    for b in range(nbody):
+      if body_jntnum[b] == 1:
+        j = body_jntadr[b]
+        qadr[b] = g("jnt_qposadr")[j]
+        axis[b] = g("jnt_axis")[j] / np.linalg.norm(g("jnt_axis")[j])
+        jpos[b] = g("jnt_pos")[j]
+    parent = g("body_parentid").astype(int)
+    anc = np.zeros((nbody, int(model.nq)), bool)
+    for b in range(1, nbody):
+      anc[b] = anc[parent[b]]
+      if qadr[b] >= 0:
+        anc[b, qadr[b]] = True
+    return cls(
+        nq=int(model.nq), parent=parent, body_pos=g("body_pos").astype(np.float64),
+        body_mat=quat_to_mat_np(g("body_quat")), body_qadr=qadr, jnt_axis=axis, jnt_pos=jpos,
+        site_body=g("site_bodyid").astype(int), site_pos=g("site_pos").astype(np.float64),
+        site_mat=quat_to_mat_np(g("site_quat")) if int(model.nsite) else np.zeros((0, 3, 3)),
+        geom_body=g("geom_bodyid").astype(int), geom_pos=g("geom_pos").astype(np.float64),
+        geom_mat=quat_to_mat_np(g("geom_quat")), ancestors=anc)
+
+
+def fk(chain: Chain, q: jax.Array) -> tuple[jax.Array, jax.Array]:
+  """Body frames for one configuration. q (nq,) -> xpos (nbody, 3), xmat (nbody, 3, 3)."""
+  dtype = q.dtype
+  xpos = [jnp.zeros(3, dtype)]
+  xmat = [jnp.eye(3, dtype=dtype)]
+  for b in range(1, len(chain.parent)):
+    p = chain.parent[b]
+    pos = xpos[p] + matvec3(xmat[p], chain.body_pos[b].astype(dtype))
+    mat = matmul3(xmat[p], chain.body_mat[b].astype(dtype))
+    qa = chain.body_qadr[b]
+    if qa >= 0:
+      anchor = pos + matvec3(mat, chain.jnt_pos[b].astype(dtype))
+      mat = matmul3(mat, _axis_rotation(chain.jnt_axis[b], q[qa]).astype(dtype))
+      pos = anchor - matvec3(mat, chain.jnt_pos[b].astype(dtype))
+    xpos.append(pos)
+    xmat.append(mat)
+  return jnp.stack(xpos), jnp.stack(xmat)
+
+
+def frames(chain: Chain, xpos, xmat, body_ids, local_pos, local_mat):
+  """World poses of frames rigidly attached to bodies. -> pos (k, 3), mat (k, 3, 3)."""
+  dtype = xpos.dtype
+  bp, bm = xpos[body_ids], xmat[body_ids]
+  return bp + matvec3(bm, local_pos.astype(dtype)), matmul3(bm, local_mat.astype(dtype))
+
+
+def site_poses(chain: Chain, q: jax.Array, site_ids=None):
+  """World site poses for one configuration. q (nq,) -> pos (k, 3), mat (k, 3, 3)."""
+  ids = np.arange(len(chain.site_body)) if site_ids is None else np.asarray(site_ids)
+  xpos, xmat = fk(chain, q)
+  return frames(chain, xpos, xmat, chain.site_body[ids], chain.site_pos[ids], chain.site_mat[ids])
+
+
+def geom_poses(chain: Chain, q: jax.Array, geom_ids=None):
+  """World geom poses for one configuration. q (nq,) -> pos (k, 3), mat (k, 3, 3)."""
+  ids = np.arange(len(chain.geom_body)) if geom_ids is None else np.asarray(geom_ids)
+  xpos, xmat = fk(chain, q)
+  return frames(chain, xpos, xmat, chain.geom_body[ids], chain.geom_pos[ids], chain.geom_mat[ids])
+
+
+def site_jacobians(chain: Chain, q: jax.Array, site_ids):
+  """Site poses and geometric Jacobians (like `mj_jacSite`) from one FK pass.
+
+  q (nq,) -> pos (k, 3), mat (k, 3, 3), jacp (k, 3, nq), jacr (k, 3, nq); columns of joints
+  that do not move a site are zero.
+  """
+  ids = np.asarray(site_ids)
+  xpos, xmat = fk(chain, q)
+  pos, mat = frames(chain, xpos, xmat, chain.site_body[ids], chain.site_pos[ids], chain.site_mat[ids])
+  nb = len(chain.parent)
+  bodies = [a for a in range(1, nb) if chain.body_qadr[a] >= 0]
+  w = jnp.stack([matvec3(xmat[a], chain.jnt_axis[a].astype(q.dtype)) for a in bodies])       # (J, 3)
+  anchor = jnp.stack([xpos[a] + matvec3(xmat[a], chain.jnt_pos[a].astype(q.dtype)) for a in bodies])
+  qadr = np.array([chain.body_qadr[a] for a in bodies])
+  # moves[s, j]: joint j (in `bodies` order) is an ancestor of site s.
+  moves = np.stack([chain.ancestors[chain.site_body[s], qadr] for s in ids]).astype(np.float32)
+  jp = jnp.cross(w[None], pos[:, None] - anchor[None]) * moves[..., None]    # (k, J, 3)
+  jr = jnp.broadcast_to(w[None], jp.shape) * moves[..., None]
+  jacp = jnp.zeros((len(ids), 3, chain.nq), q.dtype).at[:, :, qadr].set(jnp.swapaxes(jp, 1, 2))
+  jacr = jnp.zeros((len(ids), 3, chain.nq), q.dtype).at[:, :, qadr].set(jnp.swapaxes(jr, 1, 2))
+  return pos, mat, jacp, jacr
+
+
+def site_jacobian(chain: Chain, q: jax.Array, site_id: int) -> tuple[jax.Array, jax.Array]:
+  """Geometric Jacobian of one site like `mj_jacSite`. q (nq,) -> jacp (3, nq), jacr (3, nq)."""
+  _, _, jacp, jacr = site_jacobians(chain, q, [site_id])
+  return jacp[0], jacr[0]
+
+
+def mjx_fk(mjx_model, q: jax.Array):
+  """Reference path: `mjx.kinematics` for one configuration -> xpos (nbody,3), xmat (nbody,3,3)."""
+  from mujoco import mjx
+  data = mjx.make_data(mjx_model).replace(qpos=q)
+  data = mjx.kinematics(mjx_model, data)
+  return data.xpos, data.xmat

@@ -1,0 +1,623 @@
+"""The six constrained tasks of the paper as MuJoCo scenes + constraint + held object.
+
+A `Task` is built once per name (`get_task`, cached) from an `mujoco.MjSpec` composed in
+code: the arms (reference arm first, joints prefixed per arm), the held object rigidly
+attached to the reference hand, the mount boxes (always present), the fixed scene geometry
+(shelf / tables / low boxes; a switchable layer, off while generating datasets) and
+`NUM_OBSTACLES` obstacle boxes whose poses are per-scene *data* (parked out of the way in
+the compiled model). The compiled model's ``qpos`` is exactly the task's configuration q.
+
+All methods on `Task` take ONE configuration and are pure JAX (jit / vmap at the caller).
+Tool frames (``tools``) are the arms' ``*tcp`` sites, reference first; the object frame is
+the site ``object``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import functools
+import math
+import os
+from typing import Callable, Sequence
+
+import jax
+import jax.numpy as jnp
+import mujoco
+import numpy as np
+
+from jaxconn import collision as col
+from jaxconn import constraints as cons
+from jaxconn import kinematics as kin
+from jaxconn.robots import panda, tocabi
+
+NUM_OBSTACLES = 3
+PARKED = np.array([[0.0, 0.0, -50.0], [0.01, 0.01, 0.01]])  # centre, half size of a hidden box
+
+
+def rot_x(a: float) -> np.ndarray:
+  c, s = math.cos(a), math.sin(a)
+  return np.array([[1, 0, 0], [0, c, -s], [0, s, c]])
+
+
+def rot_z(a: float) -> np.ndarray:
+  c, s = math.cos(a), math.sin(a)
+  return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])
+
+
+def mat_to_quat(r: np.ndarray) -> np.ndarray:
+  q = np.zeros(4)
+  mujoco.mju_mat2Quat(q, np.asarray(r, np.float64).reshape(-1))
+  return q
+
+
+# ---------------------------------------------------------------------------------------
+# Held objects (poses relative to the reference tool frame and the other grasps).
+TRAY_D1, TRAY_D2, TRAY_THETA = 0.30, 0.05, 0.90
+TRAY_HALF = (0.1125, 0.15, 0.005)
+
+
+def tray_geometry():
+  """Tray grasp of SPEC.md -> (X_pos, X_mat) tray in ref tool, (C_pos, C_mat) second tool in ref."""
+  d1, d2, th = TRAY_D1, TRAY_D2, TRAY_THETA
+  x_pos = np.array([0.0, d1 / 2 * math.sin(th), d2 + d1 / 2 * math.cos(th)])
+  x_mat = rot_x(-(math.pi / 2 + th))
+  ell = d1 + 2 * d2 * math.cos(th)
+  c_pos = np.array([0.0, ell * math.sin(th), ell * math.cos(th)])
+  c_mat = rot_x(math.pi - 2 * th)
+  return (x_pos, x_mat), (c_pos, c_mat)
+
+
+# Chair: a 0.45 x 0.45 x 0.8 m rigid frame (seat plate, back plate, four legs). Chair frame at
+# the seat centre, z up, the back towards +x. Three top-down grasps: the seat's left and right
+# edges (left = reference arm) and the top of the back (third arm). Tool z points down.
+CHAIR_NOMINAL = (np.array([0.65, 0.0, 1.35]), np.eye(3))
+_DOWN_X = np.diag([1.0, -1.0, -1.0])                       # tool x = +x, z = -z
+_DOWN_Y = np.array([[0.0, 1, 0], [1, 0, 0], [0, 0, -1]])    # tool x = +y, z = -z
+CHAIR_GRASPS = ((np.array([0.0, 0.225, 0.0]), _DOWN_X), (np.array([0.0, -0.225, 0.0]), _DOWN_X),
+                (np.array([0.225, 0.0, 0.40]), _DOWN_Y))
+
+
+def _inv(p, r):
+  return -r.T @ p, r.T
+
+
+def _compose(a, b):
+  return a[0] + a[1] @ b[0], a[1] @ b[1]
+
+
+# ---------------------------------------------------------------------------------------
+@dataclasses.dataclass(frozen=True)
+class Box:
+  name: str
+  center: tuple
+  half: tuple
+  layer: str  # 'mount' (always present) or 'scene' (benchmarks only)
+
+
+@dataclasses.dataclass(frozen=True)
+class PoseRegion:
+  """Object pose sampling region: uniform position box, yaw range, roll/pitch range."""
+  lo: tuple
+  hi: tuple
+  yaw: tuple = (-math.pi, math.pi)
+  tilt: float = 0.0   # max |roll|, |pitch| (rad) around the nominal orientation
+  base_mat: np.ndarray = dataclasses.field(default_factory=lambda: np.eye(3))
+
+
+@dataclasses.dataclass(frozen=True)
+class TaskDef:
+  name: str
+  description: str
+  robot: str                     # 'panda' or 'tocabi'
+  arms: tuple                    # panda: ((prefix, pos, yaw), ...) reference first
+  obj: str                       # 'cup', 'tray' or 'chair'
+  fixed_orientation: bool
+  mount: tuple                   # Box(layer='mount')
+  scene: tuple                   # Box(layer='scene')
+  region: PoseRegion
+  feature_dim: int
+
+
+def _shelf() -> tuple:
+  cx, cy, w, dep, h, t = 0.8, 0.0, 0.7, 0.5, 1.5, 0.02
+  boxes = [Box(f"shelf_board{k}", (cx, cy, z), (dep / 2, w / 2, t / 2), "scene")
+           for k, z in enumerate((0.01, 0.38, 0.75, 1.12, 1.49))]
+  boxes += [Box("shelf_side_l", (cx, cy + w / 2, h / 2), (dep / 2, t / 2, h / 2), "scene"),
+            Box("shelf_side_r", (cx, cy - w / 2, h / 2), (dep / 2, t / 2, h / 2), "scene"),
+            Box("shelf_back", (1.04, cy, h / 2), (t / 2, w / 2, h / 2), "scene")]
+  return tuple(boxes)
+
+
+_PANDA_TABLES = (Box("table_r", (0.5, -0.6, 0.575), (0.25, 0.45, 0.025), "scene"),
+                 Box("table_l", (0.5, 0.6, 0.575), (0.25, 0.45, 0.025), "scene"))
+_TOCABI_TABLES = (Box("table_r", (0.6, -0.6, 0.80), (0.25, 0.45, 0.025), "scene"),
+                  Box("table_l", (0.6, 0.6, 0.80), (0.25, 0.45, 0.025), "scene"))
+_TRIPLE_LOW = (Box("low_box0", (0.45, -0.45, 1.0825), (0.10, 0.12, 0.0825), "scene"),
+               Box("low_box1", (0.70, -0.40, 1.0825), (0.12, 0.10, 0.0825), "scene"),
+               Box("low_box2", (0.45, 0.36, 1.0825), (0.15, 0.10, 0.0825), "scene"),
+               Box("low_box3", (0.72, 0.30, 1.0825), (0.10, 0.185, 0.0825), "scene"))
+_DUAL_ARMS = (("left_", (0.0, 0.3, 0.5), 0.0), ("right_", (0.0, -0.3, 0.5), 0.0))
+_DUAL_MOUNT = (Box("base", (0.0, 0.0, 0.0), (0.15, 0.45, 0.5), "mount"),)
+
+TASK_DEFS = {
+    "fixed_orientation": TaskDef(
+        "fixed_orientation", "single Panda carrying a cup upright (tool x-axis along world +z)",
+        "panda", (("", (0.0, 0.0, 0.0), 0.0),), "cup", True, (), _shelf(),
+        PoseRegion((0.25, -0.55, 0.15), (0.75, 0.55, 1.0), tilt=0.0,
+                   base_mat=np.array([[0.0, 0, -1], [0, 1, 0], [1, 0, 0]])), 32),
+    "dual": TaskDef(
+        "dual", "two Pandas carrying a tray (closed chain)", "panda", _DUAL_ARMS, "tray", False,
+        _DUAL_MOUNT, _PANDA_TABLES, PoseRegion((0.35, -0.35, 0.75), (0.8, 0.35, 1.3), (-1.0, 1.0), 0.5), 64),
+    "dual_fixed": TaskDef(
+        "dual_fixed", "two Pandas carrying a level tray (closed chain + tray z vertical)", "panda",
+        _DUAL_ARMS, "tray", True, _DUAL_MOUNT, _PANDA_TABLES,
+        PoseRegion((0.35, -0.35, 0.75), (0.8, 0.35, 1.3), (-1.0, 1.0), 0.0), 64),
+    "triple": TaskDef(
+        "triple", "three Pandas rotating a chair (closed chain)", "panda",
+        (("left_", (0.0, 0.3, 1.006), 0.0), ("right_", (0.0, -0.3, 1.006), 0.0),
+         ("top_", (1.35, 0.3, 1.006), math.pi)), "chair", False,
+        (Box("base", (0.4, 0.0, 0.5), (1.35, 0.6, 0.5), "mount"),), _TRIPLE_LOW,
+        PoseRegion((0.5, -0.15, 1.25), (0.8, 0.15, 1.5), (-0.8, 0.8), 0.25), 128),
+    "tocabi_dual": TaskDef(
+        "tocabi_dual", "Tocabi's two arms carrying a tray (closed chain)", "tocabi", (), "tray", False,
+        (), _TOCABI_TABLES, PoseRegion((0.2, -0.25, 0.95), (0.55, 0.25, 1.4), (-0.8, 0.8), 0.4), 64),
+    "tocabi_dual_fixed": TaskDef(
+        "tocabi_dual_fixed", "Tocabi's two arms carrying a level tray", "tocabi", (), "tray", True,
+        (), _TOCABI_TABLES, PoseRegion((0.2, -0.25, 0.95), (0.55, 0.25, 1.4), (-0.8, 0.8), 0.0), 64),
+}
+
+
+def list_tasks() -> list[str]:
+  """Names of the registered tasks."""
+  return sorted(TASK_DEFS)
+
+
+def _float32_inward(lower, upper) -> tuple[np.ndarray, np.ndarray]:
+  lo64, hi64 = np.asarray(lower, np.float64), np.asarray(upper, np.float64)
+  lo, hi = lo64.astype(np.float32), hi64.astype(np.float32)
+  lo = np.where(lo.astype(np.float64) < lo64, np.nextafter(lo, np.float32(np.inf)), lo)
+  hi = np.where(hi.astype(np.float64) > hi64, np.nextafter(hi, np.float32(-np.inf)), hi)
+  return lo.astype(np.float64), hi.astype(np.float64)
+
+
+# ---------------------------------------------------------------------------------------
+class Task:
+  """A compiled task. See the module docstring; every method takes one configuration."""
+
+  def __init__(self, d: TaskDef):
+    self.definition = d
+    self.name = d.name
+    spec, info = _build_spec(d)
+    self.spec = spec
+    self.model: mujoco.MjModel = spec.compile()
+    from mujoco import mjx
+    self.mjx_model = mjx.put_model(self.model)
+    self.chain = kin.Chain.from_model(self.mjx_model)
+    m = self.model
+    self.n = int(m.nq)
+    # Joint limits, rounded inwards to float32-representable values (at most ~2e-7 rad
+    # inside the model's range), so that a float32 q clamped to a limit is within the
+    # float64 limits too.
+    self.lower, self.upper = _float32_inward(m.jnt_range[:, 0], m.jnt_range[:, 1])
+    self.joint_names = tuple(mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_JOINT, j) for j in range(m.njnt))
+    self.arm_dofs = tuple(len(a["joints"]) for a in info["arms"])
+    self.tool_sites = np.array([m.site(a["tcp"]).id for a in info["arms"]])
+    self.object_site = int(m.site("object").id)
+    self.obj_in_ref = info["obj_in_ref"]            # (pos, mat) of the object in the ref tool frame
+    self.rel = info["rel"]                          # [(pos, mat)] of tool i in the ref tool frame
+    self.constraints = []
+    if len(self.rel):
+      self.constraints.append(cons.ClosedChain(tuple(range(len(self.tool_sites))),
+                                               np.stack([r[0] for r in self.rel]),
+                                               np.stack([r[1] for r in self.rel])))
+    self.axis_up = None
+    if d.fixed_orientation:
+      if d.obj == "cup":
+        self.axis_up = cons.AxisUp(0, 0, np.eye(3))
+      else:
+        self.axis_up = cons.AxisUp(0, 2, self.obj_in_ref[1])
+      self.constraints.append(self.axis_up)
+    self.m = sum(c.dim for c in self.constraints)
+    self.manifold_dim = self.n - self.m
+    self.feature_dim = d.feature_dim
+    self.boxes = info["boxes"]                       # list[Box] (mount + scene)
+    self.obstacle_geoms = info["obstacle_geoms"]
+    self.collision = _collision_model(self, info)
+    self.region = d.region
+    self.xml_pairs = info["pairs"]
+
+  def __repr__(self):
+    return f"Task({self.name!r}, n={self.n}, m={self.m}, manifold_dim={self.manifold_dim})"
+
+  # ----- kinematics ---------------------------------------------------------------
+  def tool_poses(self, q: jax.Array):
+    """q (n,) -> tool frame positions (k, 3) and rotations (k, 3, 3), reference first."""
+    return kin.site_poses(self.chain, q, self.tool_sites)
+
+  def object_pose(self, q: jax.Array):
+    """q (n,) -> object frame position (3,), rotation (3, 3)."""
+    p, r = kin.site_poses(self.chain, q, [self.object_site])
+    return p[0], r[0]
+
+  # ----- constraint ---------------------------------------------------------------
+  def residual(self, q: jax.Array) -> jax.Array:
+    """Constraint residual (m,) of one configuration (n,)."""
+    pos, mat = self.tool_poses(q)
+    return jnp.concatenate([c.residual(pos, mat) for c in self.constraints])
+
+  def residual_and_jacobian(self, q: jax.Array):
+    """Residual (m,) and its analytic Jacobian (m, n) from one FK pass."""
+    pos, mat, jacp, jacr = kin.site_jacobians(self.chain, q, self.tool_sites)
+    f = jnp.concatenate([c.residual(pos, mat) for c in self.constraints])
+    jac = jnp.concatenate([c.jacobian(pos, mat, jacp, jacr) for c in self.constraints])
+    return f, jac
+
+  def jacobian(self, q: jax.Array) -> jax.Array:
+    """Constraint Jacobian (m, n), analytic (tested against finite differences)."""
+    return self.residual_and_jacobian(q)[1]
+
+  def side_ok(self, q: jax.Array) -> jax.Array:
+    """Side condition of the orientation constraint (True when there is none)."""
+    if self.axis_up is None:
+      return jnp.asarray(True)
+    _, mat = self.tool_poses(q)
+    return cons.axis_up_ok(self.axis_up, mat)
+
+  def in_limits(self, q: jax.Array) -> jax.Array:
+    return jnp.all(q >= self.lower) & jnp.all(q <= self.upper)
+
+  def project(self, q: jax.Array, tol: float = 1e-4, max_iters: int = 50, damping: float = 1e-6):
+    """Projects q (n,) onto the manifold -> (q (n,), ok, |f|); ok includes limits + side check."""
+    return cons.project(self.residual_and_jacobian, q, self.lower, self.upper, tol=tol,
+                        max_iters=max_iters, damping=damping, extra_ok=self.side_ok)
+
+  def nullspace(self, q: jax.Array) -> jax.Array:
+    """Orthonormal basis (n, n - m) of the constraint Jacobian's null space at q."""
+    return cons.nullspace(self.jacobian(q))
+
+  # ----- collision ----------------------------------------------------------------
+  def geom_poses(self, q: jax.Array):
+    return kin.geom_poses(self.chain, q)
+
+  def self_distance(self, q: jax.Array) -> jax.Array:
+    """Minimum signed distance over the self pairs (robot, arms, held object)."""
+    gpos, gmat = self.geom_poses(q)
+    return jnp.min(col.self_distances(self.collision, gpos, gmat))
+
+  def min_distance(self, q: jax.Array, boxes: jax.Array | None = None, active: jax.Array | None = None):
+    """Minimum signed distance over self pairs and against scene boxes (S, 2, 3) with mask (S,)."""
+    gpos, gmat = self.geom_poses(q)
+    d = jnp.min(col.self_distances(self.collision, gpos, gmat))
+    if boxes is not None:
+      if active is None:
+        active = jnp.ones(boxes.shape[0], bool)
+      d = jnp.minimum(d, jnp.min(col.scene_distances(self.collision, gpos, gmat, boxes, active)))
+    return d
+
+  def is_valid(self, q: jax.Array, boxes=None, active=None, margin: float = 0.0) -> jax.Array:
+    """Within limits, orientation side check and collision-free with `margin`."""
+    return self.in_limits(q) & self.side_ok(q) & (self.min_distance(q, boxes, active) > margin)
+
+  def scene_boxes(self, obstacles: np.ndarray | None = None, layers: Sequence[str] = ("mount", "scene")):
+    """Scene AABBs -> (boxes (S, 2, 3), active (S,)): task boxes then `NUM_OBSTACLES` obstacles.
+
+    obstacles: (K <= NUM_OBSTACLES, 2, 3) [centre, half]; missing ones are inactive.
+    """
+    fixed = np.array([[b.center, b.half] for b in self.boxes], np.float64).reshape(-1, 2, 3)
+    act = np.array([b.layer in layers for b in self.boxes], bool)
+    obs = np.repeat(PARKED[None], NUM_OBSTACLES, axis=0)
+    obs_act = np.zeros(NUM_OBSTACLES, bool)
+    if obstacles is not None:
+      obstacles = np.asarray(obstacles, np.float64).reshape(-1, 2, 3)
+      if len(obstacles) > NUM_OBSTACLES:
+        raise ValueError(f"at most {NUM_OBSTACLES} obstacles per scene, got {len(obstacles)}")
+      obs[: len(obstacles)] = obstacles
+      obs_act[: len(obstacles)] = True
+    return np.concatenate([fixed, obs]), np.concatenate([act, obs_act])
+
+  # ----- sampling and IK targets ---------------------------------------------------
+  def random_q(self, key: jax.Array, shape=()) -> jax.Array:
+    """Uniform configurations within the joint limits, shape (*shape, n)."""
+    u = jax.random.uniform(key, (*shape, self.n))
+    return jnp.asarray(self.lower + (self.upper - self.lower) * u, jnp.float32)
+
+  def sample_object_poses(self, key: jax.Array, num: int):
+    """Object poses in the task's region -> pos (num, 3), mat (num, 3, 3) (float32)."""
+    r = self.region
+    k1, k2, k3 = jax.random.split(key, 3)
+    pos = jax.random.uniform(k1, (num, 3), minval=jnp.asarray(r.lo), maxval=jnp.asarray(r.hi))
+    yaw = jax.random.uniform(k2, (num,), minval=r.yaw[0], maxval=r.yaw[1])
+    tilt = jax.random.uniform(k3, (num, 2), minval=-r.tilt, maxval=r.tilt)
+    rz = jax.vmap(_rz)(yaw)
+    rx = jax.vmap(_rx)(tilt[:, 0])
+    ry = jax.vmap(_ry)(tilt[:, 1])
+    mat = jnp.einsum("nij,njk,nkl,lm->nim", rz, ry, rx, jnp.asarray(r.base_mat, jnp.float32),
+                     precision=jax.lax.Precision.HIGHEST)
+    return pos.astype(jnp.float32), mat.astype(jnp.float32)
+
+  def tool_targets(self, obj_pos: jax.Array, obj_mat: jax.Array):
+    """Object pose -> target tool frames pos (k, 3), mat (k, 3, 3) of all arms."""
+    xp, xm = self.obj_in_ref
+    ref_m = kin.matmul3(obj_mat, jnp.asarray(xm.T, obj_mat.dtype))
+    ref_p = obj_pos - kin.matvec3(ref_m, jnp.asarray(xp, obj_pos.dtype))
+    ps, ms = [ref_p], [ref_m]
+    for cp, cm in self.rel:
+      ps.append(ref_p + kin.matvec3(ref_m, jnp.asarray(cp, obj_pos.dtype)))
+      ms.append(kin.matmul3(ref_m, jnp.asarray(cm, obj_pos.dtype)))
+    return jnp.stack(ps), jnp.stack(ms)
+
+  def ik_residual(self, q: jax.Array, target_pos: jax.Array, target_mat: jax.Array) -> jax.Array:
+    """Pose error (6 k,) of every tool frame against its target."""
+    pos, mat = self.tool_poses(q)
+    eye = jnp.eye(3, dtype=q.dtype)
+    zero = jnp.zeros(3, q.dtype)
+    return jnp.concatenate([cons.pose_error(target_pos[i], target_mat[i], pos[i], mat[i], zero, eye)
+                            for i in range(len(self.tool_sites))])
+
+  def ik_residual_and_jacobian(self, q: jax.Array, target_pos: jax.Array, target_mat: jax.Array):
+    """`ik_residual` (6 k,) and its analytic Jacobian (6 k, n)."""
+    pos, mat, jacp, jacr = kin.site_jacobians(self.chain, q, self.tool_sites)
+    fs, js = [], []
+    for i in range(len(self.tool_sites)):
+      rt = target_mat[i]
+      e_r = kin.matmul3(rt.T, mat[i])
+      phi = cons.so3_log(e_r)
+      fs += [kin.matvec3(rt.T, pos[i] - target_pos[i]), phi]
+      js += [jnp.einsum("ji,jn->in", rt, jacp[i], precision=cons.HI),
+             jnp.einsum("ij,kj,kn->in", cons.so3_right_jacobian_inv(phi), mat[i], jacr[i], precision=cons.HI)]
+    return jnp.concatenate(fs), jnp.concatenate(js)
+
+  # ----- validation / export ----------------------------------------------------------
+  def check_q(self, q, *, name: str = "q", check_limits: bool = False) -> np.ndarray:
+    """Host-side input validation: shape (..., n), finite, optionally within limits."""
+    q = np.asarray(q)
+    if q.ndim < 1 or q.shape[-1] != self.n:
+      raise ValueError(f"{name} must have shape (..., {self.n}) for task {self.name!r} "
+                       f"(joints {', '.join(self.joint_names)}); got {q.shape}")
+    if not np.all(np.isfinite(q)):
+      raise ValueError(f"{name} contains NaN or inf values; pass finite joint angles (rad)")
+    if check_limits:
+      bad = (q < self.lower - 1e-9) | (q > self.upper + 1e-9)
+      if np.any(bad):
+        j = int(np.nonzero(bad.reshape(-1, self.n).any(0))[0][0])
+        raise ValueError(f"{name} violates the limits of joint {self.joint_names[j]} "
+                         f"[{self.lower[j]:.4f}, {self.upper[j]:.4f}]; clip or re-sample it")
+    return q
+
+  def export_xml(self, path: str | os.PathLike, obstacles=None, layers: Sequence[str] = ("mount", "scene")) -> str:
+    """Writes a standalone MJCF of this scene (qpos = q); returns the path. Atomic."""
+    spec = self.spec.copy()
+    boxes, active = self.scene_boxes(obstacles, layers)
+    names = [b.name for b in self.boxes] + list(self.obstacle_geoms)
+    for name, (c, h), a in zip(names, boxes, active):
+      g = spec.geom(name)
+      if a:
+        g.pos, g.size = c.tolist(), h.tolist()
+      else:
+        g.pos, g.size = PARKED[0].tolist(), PARKED[1].tolist()
+    xml = spec.to_xml()
+    path = os.fspath(path)
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    tmp = path + ".tmp"
+    with open(tmp, "w") as f:
+      f.write(xml)
+    os.replace(tmp, path)
+    return path
+
+  def mj_model(self, obstacles=None, layers: Sequence[str] = ("mount", "scene")) -> mujoco.MjModel:
+    """A fresh MjModel with the scene's boxes placed (inactive ones parked)."""
+    model = self.spec.copy().compile()
+    boxes, active = self.scene_boxes(obstacles, layers)
+    names = [b.name for b in self.boxes] + list(self.obstacle_geoms)
+    for name, (c, h), a in zip(names, boxes, active):
+      gid = model.geom(name).id
+      model.geom_pos[gid] = c if a else PARKED[0]
+      model.geom_size[gid] = h if a else PARKED[1]
+      # keep MuJoCo's bounding volumes consistent with the new size (used by mj_collision)
+      model.geom_rbound[gid] = np.linalg.norm(model.geom_size[gid])
+      model.geom_aabb[gid] = np.concatenate([np.zeros(3), model.geom_size[gid]])
+    return model
+
+
+def _rz(a):
+  c, s = jnp.cos(a), jnp.sin(a)
+  z, o = jnp.zeros_like(a), jnp.ones_like(a)
+  return jnp.stack([jnp.stack([c, -s, z]), jnp.stack([s, c, z]), jnp.stack([z, z, o])])
+
+
+def _rx(a):
+  c, s = jnp.cos(a), jnp.sin(a)
+  z, o = jnp.zeros_like(a), jnp.ones_like(a)
+  return jnp.stack([jnp.stack([o, z, z]), jnp.stack([z, c, -s]), jnp.stack([z, s, c])])
+
+
+def _ry(a):
+  c, s = jnp.cos(a), jnp.sin(a)
+  z, o = jnp.zeros_like(a), jnp.ones_like(a)
+  return jnp.stack([jnp.stack([c, z, s]), jnp.stack([z, o, z]), jnp.stack([-s, z, c])])
+
+
+# ---------------------------------------------------------------------------------------
+def _add_box_geom(body, box: Box, rgba):
+  body.add_geom(name=box.name, type=mujoco.mjtGeom.mjGEOM_BOX, pos=list(box.center), size=list(box.half),
+                rgba=rgba, contype=0, conaffinity=0, group=1 if box.layer == "scene" else 0)
+
+
+def _build_spec(d: TaskDef):
+  spec = mujoco.MjSpec()
+  spec.modelname = d.name
+  spec.compiler.autolimits = True
+  spec.compiler.degree = False  # joint ranges are in radians
+  wb = spec.worldbody
+  wb.add_light(name="top", pos=[0, 0, 3.0], dir=[0, 0, -1])
+  wb.add_geom(name="floor", type=mujoco.mjtGeom.mjGEOM_PLANE, size=[3, 3, 0.05], rgba=[0.8, 0.8, 0.8, 1],
+              contype=0, conaffinity=0)
+  arms = []
+  if d.robot == "panda":
+    for prefix, pos, yaw in d.arms:
+      a = panda.add_panda(wb, prefix, pos, yaw)
+      a["hand_link"] = len(a["links"]) - 1
+      arms.append(a)
+  else:
+    t = tocabi.add_tocabi(wb, tcp_quat=_tocabi_tcp_quats())
+    for side in ("L", "R"):
+      a = t["arms"][side]
+      a["hand_link"] = len(a["links"]) - 1
+      arms.append(a)
+  info = {"arms": arms, "torso": [] if d.robot == "panda" else t["torso"]}
+
+  # The held object: a body under the reference hand at tool o X.
+  if d.obj == "tray":
+    (xp, xm), (cp, cm) = tray_geometry()
+    rel = [(cp, cm)]
+  elif d.obj == "cup":
+    xp, xm = np.zeros(3), np.eye(3)
+    rel = []
+  else:
+    g_ref = CHAIR_GRASPS[0]
+    xp, xm = _inv(*g_ref)
+    rel = [_compose(_inv(*g_ref), g) for g in CHAIR_GRASPS[1:]]
+  info["obj_in_ref"], info["rel"] = (xp, xm), rel
+  ref_tcp = spec.site(arms[0]["tcp"])
+  hand_body = ref_tcp.parent
+  t_pos = np.asarray(ref_tcp.pos, float)
+  t_mat = kin.quat_to_mat_np(np.asarray(ref_tcp.quat, float))
+  obj = hand_body.add_body(name="object_body", pos=list(t_pos + t_mat @ xp), quat=list(mat_to_quat(t_mat @ xm)))
+  obj.add_site(name="object", size=[0.01, 0, 0], group=4, rgba=[0, 0, 1, 1])
+  obj_caps, obj_boxes = [], []
+  if d.obj == "tray":
+    obj.add_geom(name="tray", type=mujoco.mjtGeom.mjGEOM_BOX, size=list(TRAY_HALF), rgba=[0.6, 0.4, 0.2, 1],
+                 contype=0, conaffinity=0, group=panda.COLLISION_GROUP)
+    obj_boxes.append("tray")
+  elif d.obj == "cup":
+    obj.add_geom(name="cup", type=mujoco.mjtGeom.mjGEOM_CAPSULE, size=[0.03, 0, 0], fromto=[-0.05, 0, 0, 0.05, 0, 0],
+                 rgba=[0.2, 0.5, 0.9, 1], contype=0, conaffinity=0, group=panda.COLLISION_GROUP)
+    obj_caps.append("cup")
+  else:
+    obj.add_geom(name="chair_seat", type=mujoco.mjtGeom.mjGEOM_BOX, size=[0.225, 0.225, 0.015],
+                 rgba=[0.5, 0.3, 0.1, 1], contype=0, conaffinity=0, group=panda.COLLISION_GROUP)
+    obj.add_geom(name="chair_back", type=mujoco.mjtGeom.mjGEOM_BOX, pos=[0.21, 0, 0.2], size=[0.015, 0.225, 0.2],
+                 rgba=[0.5, 0.3, 0.1, 1], contype=0, conaffinity=0, group=panda.COLLISION_GROUP)
+    obj_boxes += ["chair_seat", "chair_back"]
+    for k, (sx, sy) in enumerate(((1, 1), (1, -1), (-1, 1), (-1, -1))):
+      name = f"chair_leg{k}"
+      obj.add_geom(name=name, type=mujoco.mjtGeom.mjGEOM_CAPSULE, size=[0.015, 0, 0],
+                   fromto=[0.2 * sx, 0.2 * sy, -0.015, 0.2 * sx, 0.2 * sy, -0.4], rgba=[0.5, 0.3, 0.1, 1],
+                   contype=0, conaffinity=0, group=panda.COLLISION_GROUP)
+      obj_caps.append(name)
+  info["obj_caps"], info["obj_boxes"] = obj_caps, obj_boxes
+
+  boxes = list(d.mount) + list(d.scene)
+  for b in boxes:
+    _add_box_geom(wb, b, [0.55, 0.5, 0.45, 1] if b.layer == "mount" else [0.75, 0.7, 0.6, 1])
+  obstacles = []
+  for k in range(NUM_OBSTACLES):
+    name = f"obstacle{k}"
+    wb.add_geom(name=name, type=mujoco.mjtGeom.mjGEOM_BOX, pos=PARKED[0].tolist(), size=PARKED[1].tolist(),
+                rgba=[0.9, 0.2, 0.2, 0.8], contype=0, conaffinity=0, group=1)
+    obstacles.append(name)
+  info["boxes"], info["obstacle_geoms"] = boxes, tuple(obstacles)
+  info["pairs"] = _pair_names(d, info)
+  for g1, g2 in info["pairs"]:
+    spec.add_pair(geomname1=g1, geomname2=g2)
+  return spec, info
+
+
+def _moving_geoms(info):
+  """[(geom name, owner, link index)] for every moving collision primitive."""
+  out = []
+  for a_i, arm in enumerate(info["arms"]):
+    for l_i, (_, geoms) in enumerate(arm["links"]):
+      out += [(g, a_i, l_i) for g in geoms]
+  for _, geoms in info["torso"]:
+    out += [(g, "torso", 0) for g in geoms]
+  out += [(g, "object", 0) for g in info["obj_caps"] + info["obj_boxes"]]
+  return out
+
+
+def _checked(d: TaskDef, info, a, b) -> bool:
+  """Whether the self pair of moving primitives a, b = (name, owner, link) is checked."""
+  (_, oa, la), (_, ob, lb) = a, b
+  if oa == ob:
+    return isinstance(oa, int) and abs(la - lb) >= 3  # same arm: skip links < 3 apart
+  if "object" in (oa, ob):
+    other, link = (ob, lb) if oa == "object" else (oa, la)
+    if other == "torso":
+      return True
+    arm = info["arms"][other]
+    # Every arm holds the object; its hand (and Tocabi's wrist) touch it by design.
+    skip = {arm["hand_link"]} if d.robot == "panda" else {arm["hand_link"], arm["hand_link"] - 1}
+    return link not in skip
+  if "torso" in (oa, ob):
+    link = lb if oa == "torso" else la
+    return link >= 2  # Tocabi shoulder links 1-2 are mounted on the torso
+  return True  # two different arms
+
+
+def _pair_names(d: TaskDef, info):
+  mov = _moving_geoms(info)
+  pairs = []
+  for i in range(len(mov)):
+    for j in range(i + 1, len(mov)):
+      if _checked(d, info, mov[i], mov[j]):
+        pairs.append((mov[i][0], mov[j][0]))
+  static = [b.name for b in list(d.mount) + list(d.scene)] + [f"obstacle{k}" for k in range(NUM_OBSTACLES)]
+  for g, owner, link in mov:
+    if _static_checked(d, owner, link):
+      pairs += [(g, s) for s in static]
+  return pairs
+
+
+def _static_checked(d: TaskDef, owner, link) -> bool:
+  # A Panda's link0 stands on its mount; every other moving primitive is checked.
+  return not (d.robot == "panda" and isinstance(owner, int) and link == 0)
+
+
+def _collision_model(task: Task, info) -> col.CollisionModel:
+  m = task.model
+  mov = _moving_geoms(info)
+  box_names = {x[0] for x in mov if m.geom_type[m.geom(x[0]).id] == mujoco.mjtGeom.mjGEOM_BOX}
+  caps = [x for x in mov if x[0] not in box_names]
+  bxs = [x for x in mov if x[0] in box_names]
+  cap_idx = {x[0]: i for i, x in enumerate(caps)}
+  box_idx = {x[0]: i for i, x in enumerate(bxs)}
+  cap_geom = np.array([m.geom(x[0]).id for x in caps], int)
+  cap_radius = np.array([m.geom_size[g][0] for g in cap_geom])
+  cap_half = np.array([m.geom_size[g][1] if m.geom_type[g] == mujoco.mjtGeom.mjGEOM_CAPSULE else 0.0
+                       for g in cap_geom])
+  box_geom = np.array([m.geom(x[0]).id for x in bxs], int)
+  box_half = np.array([m.geom_size[g] for g in box_geom]).reshape(-1, 3)
+  cc, cb, bb = [], [], []
+  d = task.definition
+  for i in range(len(mov)):
+    for j in range(i + 1, len(mov)):
+      if not _checked(d, info, mov[i], mov[j]):
+        continue
+      a, b = mov[i][0], mov[j][0]
+      if a in cap_idx and b in cap_idx:
+        cc.append((cap_idx[a], cap_idx[b]))
+      elif a in cap_idx:
+        cb.append((cap_idx[a], box_idx[b]))
+      elif b in cap_idx:
+        cb.append((cap_idx[b], box_idx[a]))
+      else:
+        bb.append((box_idx[a], box_idx[b]))
+  return col.CollisionModel(
+      cap_geom=cap_geom, cap_radius=cap_radius, cap_half=cap_half, box_geom=box_geom, box_half=box_half,
+      cc_pairs=np.array(cc, int).reshape(-1, 2), cb_pairs=np.array(cb, int).reshape(-1, 2),
+      bb_pairs=np.array(bb, int).reshape(-1, 2),
+      cap_static=np.array([_static_checked(d, x[1], x[2]) for x in caps], bool),
+      box_static=np.array([_static_checked(d, x[1], x[2]) for x in bxs], bool),
+      cap_names=tuple(x[0] for x in caps), box_names=tuple(x[0] for x in bxs))
+
+
+def _tocabi_tcp_quats():
+  return tocabi.TCP_QUAT
+
+
+@functools.lru_cache(maxsize=None)
+def get_task(name: str) -> Task:
+  """The compiled task `name` (cached). Unknown names raise with the list of valid ones."""
+  if name not in TASK_DEFS:
+    raise KeyError(f"unknown task {name!r}; valid tasks: {', '.join(list_tasks())}")
+  return Task(TASK_DEFS[name])

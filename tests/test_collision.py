@@ -1,0 +1,109 @@
+"""Signed distances vs MuJoCo's C API (mj_geomDistance, mj_collision) and hand-computed cases."""
+
+import jax
+import jax.numpy as jnp
+import mujoco
+import numpy as np
+import pytest
+
+from jaxconn import collision as col
+from jaxconn import tasks
+
+
+def test_segment_segment_brute_force(rng):
+  for _ in range(50):
+    p1, q1, p2, q2 = rng.normal(size=(4, 3))
+    if rng.random() < 0.2:
+      q2 = p2  # a point
+    t = np.linspace(0, 1, 801)
+    a = p1 + t[:, None] * (q1 - p1)
+    b = p2 + t[:, None] * (q2 - p2)
+    brute = np.min(np.linalg.norm(a[:, None] - b[None], axis=-1))
+    d = float(col.segment_segment(*map(jnp.asarray, (p1, q1, p2, q2))))
+    assert brute - 5e-3 <= d <= brute + 1e-6
+
+
+def test_box_sdf_hand_computed():
+  h = jnp.array([1.0, 2.0, 3.0])
+  assert float(col.box_sdf(jnp.array([0.0, 0.0, 0.0]), h)) == pytest.approx(-1.0)
+  assert float(col.box_sdf(jnp.array([2.0, 0.0, 0.0]), h)) == pytest.approx(1.0)
+  assert float(col.box_sdf(jnp.array([4.0, 6.0, 3.0]), h)) == pytest.approx(5.0)
+  assert float(col.segment_box(jnp.array([-5.0, 3.0, 0.0]), jnp.array([5.0, 3.0, 0.0]), h)) == pytest.approx(1.0, abs=1e-5)
+
+
+def _obstacles(rng, k=3):
+  c = rng.uniform([0.2, -0.6, 0.2], [0.8, 0.6, 1.3], size=(k, 3))
+  h = rng.uniform(0.03, 0.15, size=(k, 3))
+  return np.stack([c, h], 1)
+
+
+@pytest.mark.parametrize("name", ["fixed_orientation", "dual", "triple", "tocabi_dual"])
+def test_pair_distances_match_mj_geomDistance(name, rng):
+  task = tasks.get_task(name)
+  obstacles = _obstacles(rng)
+  model = task.mj_model(obstacles)
+  boxes, active = task.scene_boxes(obstacles)
+  cm = task.collision
+  qs = rng.uniform(task.lower, task.upper, size=(6, task.n))
+  fn = jax.jit(jax.vmap(lambda q: (col.self_distances(cm, *task.geom_poses(q)),
+                                   col.scene_distances(cm, *task.geom_poses(q), jnp.asarray(boxes, jnp.float32),
+                                                       jnp.asarray(active)))))
+  self_d, scene_d = map(np.asarray, fn(jnp.asarray(qs, jnp.float32)))
+  names = cm.cap_names + cm.box_names
+  self_pairs = [(cm.cap_names[i], cm.cap_names[j]) for i, j in cm.cc_pairs] + \
+               [(cm.cap_names[i], cm.box_names[j]) for i, j in cm.cb_pairs] + \
+               [(cm.box_names[i], cm.box_names[j]) for i, j in cm.bb_pairs]
+  static_rows = [cm.cap_names[i] for i in np.nonzero(cm.cap_static)[0]] + \
+                [cm.box_names[i] for i in np.nonzero(cm.box_static)[0]]
+  box_names = [b.name for b in task.boxes] + list(task.obstacle_geoms)
+  del names
+  data = mujoco.MjData(model)
+  fromto = np.zeros(6)
+  for k, q in enumerate(qs):
+    data.qpos[:] = q
+    mujoco.mj_kinematics(model, data)
+    for p, (a, b) in enumerate(self_pairs):
+      ref = mujoco.mj_geomDistance(model, data, model.geom(a).id, model.geom(b).id, 10.0, fromto)
+      if p >= len(cm.cc_pairs) and ref < 0:  # capsule/box penetration: sign exact, depth a bound
+        assert self_d[k, p] < 1e-5, (a, b, self_d[k, p], ref)
+      else:
+        assert abs(self_d[k, p] - ref) < 1e-4, (a, b, self_d[k, p], ref)
+    for r, a in enumerate(static_rows):
+      is_box = a in cm.box_names
+      for s, b in enumerate(box_names):
+        if not active[s]:
+          continue
+        ref = mujoco.mj_geomDistance(model, data, model.geom(a).id, model.geom(b).id, 10.0, fromto)
+        ours = scene_d[k, r, s]
+        if ref < 0:  # penetration of a box: sign exact, depth only bounded
+          assert ours < 1e-5, (a, b, ours, ref)
+        else:
+          assert abs(ours - ref) < 1e-4, (a, b, ours, ref)
+
+
+@pytest.mark.parametrize("name", ["fixed_orientation", "dual_fixed", "triple", "tocabi_dual_fixed"])
+def test_collision_verdicts_match_mj_collision(name, rng):
+  """Free / colliding agrees with mj_collision over the exported pair list, except near contact."""
+  task = tasks.get_task(name)
+  obstacles = _obstacles(rng)
+  model = task.mj_model(obstacles)
+  boxes, active = task.scene_boxes(obstacles)
+  qs = rng.uniform(task.lower, task.upper, size=(300, task.n))
+  dist = np.asarray(jax.jit(jax.vmap(lambda q: task.min_distance(q, jnp.asarray(boxes, jnp.float32),
+                                                                 jnp.asarray(active))))(jnp.asarray(qs, jnp.float32)))
+  data = mujoco.MjData(model)
+  margin = 1e-3
+  n_free = 0
+  for k, q in enumerate(qs):
+    data.qpos[:] = q
+    mujoco.mj_kinematics(model, data)
+    mujoco.mj_collision(model, data)
+    deepest = min([c.dist for c in data.contact[: data.ncon]], default=np.inf)
+    mj_free = data.ncon == 0
+    n_free += mj_free
+    ours_free = dist[k] > 0
+    if ours_free != mj_free:
+      assert abs(dist[k]) < margin or abs(deepest) < margin, (k, dist[k], deepest)
+    if ours_free:  # never free where MuJoCo penetrates deeper than the margin
+      assert deepest > -margin
+  assert 0 < n_free < len(qs)  # the sample exercises both verdicts

@@ -1,0 +1,52 @@
+"""IK: poses of random valid configurations are solved; solutions are distinct, valid, exact."""
+
+import jax
+import jax.numpy as jnp
+import mujoco
+import numpy as np
+import pytest
+
+from jaxconn import ik, tasks
+
+
+@pytest.mark.parametrize("name,n_poses", [("fixed_orientation", 24), ("dual", 12)])
+def test_reachable_poses_are_solved(name, n_poses):
+  task = tasks.get_task(name)
+  q0 = task.random_q(jax.random.PRNGKey(3), (256,))
+  qp, ok, _ = jax.jit(jax.vmap(task.project))(q0)
+  valid = np.asarray(ok & jax.vmap(task.is_valid)(qp))
+  q_ref = np.asarray(qp)[valid][:n_poses]
+  assert len(q_ref) == n_poses
+  pos, mat = jax.vmap(task.object_pose)(jnp.asarray(q_ref))
+  qs, keep, err = ik.solve_batch(task, jax.random.PRNGKey(4), pos, mat, restarts=64, max_iters=200)
+  keep = np.asarray(keep)
+  assert keep.any(axis=1).mean() >= 0.9
+  qs = np.asarray(qs)
+  # Independent check with MuJoCo C: the object site reaches the target; distinct solutions.
+  data = mujoco.MjData(task.model)
+  for p in range(len(q_ref)):
+    sols = qs[p][keep[p]]
+    for s in sols:
+      data.qpos[:] = s
+      mujoco.mj_kinematics(task.model, data)
+      np.testing.assert_allclose(data.site_xpos[task.object_site], pos[p], atol=2e-4)
+      assert np.all(s >= task.lower) and np.all(s <= task.upper)
+    if len(sols) > 1:
+      dist = np.linalg.norm(sols[:, None] - sols[None], axis=-1)
+      assert np.all(dist[~np.eye(len(sols), dtype=bool)] > 0.01)
+
+
+def test_distinct_mask_hand_computed():
+  qs = jnp.array([[0.0, 0], [0.005, 0], [1, 0], [1, 0.02], [2, 0]])
+  valid = jnp.array([True, True, True, True, False])
+  np.testing.assert_array_equal(ik.distinct_mask(qs, valid), [True, False, True, True, False])
+  np.testing.assert_array_equal(ik.distinct_mask(qs, valid, max_keep=1), [True, False, False, False, False])
+
+
+def test_check_pose_errors():
+  with pytest.raises(ValueError, match="NaN"):
+    ik.check_pose(np.full(3, np.nan), np.eye(3))
+  with pytest.raises(ValueError, match="rotation"):
+    ik.check_pose(np.zeros(3), 2 * np.eye(3))
+  with pytest.raises(ValueError, match="batch shape"):
+    ik.check_pose(np.zeros((2, 3)), np.eye(3))

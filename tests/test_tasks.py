@@ -1,0 +1,88 @@
+"""Registry, exported scenes, and one smoke test over every task (build, jit, FK, project, collide, IK)."""
+
+import jax
+import jax.numpy as jnp
+import mujoco
+import numpy as np
+import pytest
+
+from jaxconn import ik, tasks
+
+
+def test_registry_lists_names_on_unknown_task():
+  with pytest.raises(KeyError, match="valid tasks: dual, dual_fixed, fixed_orientation, tocabi_dual, tocabi_dual_fixed, triple"):
+    tasks.get_task("quadruple")
+
+
+EXPECTED = {"fixed_orientation": (7, 5), "dual": (14, 8), "dual_fixed": (14, 6), "triple": (21, 9),
+            "tocabi_dual": (16, 10), "tocabi_dual_fixed": (16, 8)}
+
+
+@pytest.mark.parametrize("name", sorted(EXPECTED))
+def test_smoke(name, tmp_path):
+  task = tasks.get_task(name)
+  assert (task.n, task.manifold_dim) == EXPECTED[name]
+  key = jax.random.PRNGKey(0)
+  q0 = task.random_q(key, (8,))
+  boxes, active = task.scene_boxes()
+
+  @jax.jit
+  def run(q0):
+    q, ok, f = jax.vmap(task.project)(q0)
+    d = jax.vmap(lambda x: task.min_distance(x, jnp.asarray(boxes, jnp.float32), jnp.asarray(active)))(q)
+    ns = jax.vmap(task.nullspace)(q)
+    tp, _ = jax.vmap(task.tool_poses)(q)
+    return q, ok, f, d, ns, tp
+
+  q, ok, f, d, ns, tp = run(q0)
+  assert q.shape == (8, task.n) and ns.shape == (8, task.n, task.manifold_dim)
+  assert tp.shape == (8, len(task.tool_sites), 3)
+  for x in (q, f, d, ns, tp):
+    assert np.all(np.isfinite(np.asarray(x)))
+  pos, mat = task.sample_object_poses(key, 2)
+  qi, keep, err = ik.solve_batch(task, key, pos, mat, restarts=4, max_iters=20)
+  assert qi.shape == (2, 4, task.n) and keep.shape == (2, 4) and np.all(np.isfinite(np.asarray(qi)))
+  # The exported scene is standalone MJCF whose qpos is q.
+  path = task.export_xml(tmp_path / f"{name}.xml")
+  model = mujoco.MjModel.from_xml_path(path)
+  assert model.nq == task.n and model.njnt == task.n
+  sites = [model.site(i).name for i in range(model.nsite)]
+  assert sum(s.endswith("tcp") for s in sites) == len(task.tool_sites)
+  data = mujoco.MjData(model)
+  data.qpos[:] = np.asarray(q[0])
+  mujoco.mj_kinematics(model, data)
+  np.testing.assert_allclose(data.site_xpos[task.tool_sites], tp[0], atol=1e-5)
+  assert model.npair == len(task.xml_pairs)
+
+
+def test_tocabi_names_follow_public_model():
+  task = tasks.get_task("tocabi_dual")
+  names = {task.model.body(i).name for i in range(task.model.nbody)}
+  for side in "LR":
+    for link in ("Shoulder1", "Shoulder2", "Shoulder3", "Armlink", "Elbow", "Forearm", "Wrist1", "Wrist2"):
+      assert f"{side}_{link}_Link" in names
+  assert "Upperbody_Link" in names
+
+
+def test_tocabi_arms_mirror(rng):
+  task = tasks.get_task("tocabi_dual")
+  m = task.model
+  d = mujoco.MjData(m)
+  q = rng.uniform(-1, 1, size=8)
+  # Mirroring: right joint angles equal left ones give the mirrored wrist position for q = 0
+  d.qpos[:] = 0
+  mujoco.mj_kinematics(m, d)
+  l, r = d.xpos[m.body("L_Wrist2_Link").id], d.xpos[m.body("R_Wrist2_Link").id]
+  np.testing.assert_allclose(l * [1, -1, 1], r, atol=1e-9)
+  assert l[1] > 0.8  # T-pose: the left hand far out along +y
+  del q
+
+
+def test_check_q_errors():
+  task = tasks.get_task("dual")
+  with pytest.raises(ValueError, match=r"shape \(\.\.\., 14\)"):
+    task.check_q(np.zeros(7))
+  with pytest.raises(ValueError, match="NaN"):
+    task.check_q(np.full(14, np.nan))
+  with pytest.raises(ValueError, match="limits of joint left_joint4"):
+    task.check_q(np.zeros(14), check_limits=True)
