@@ -1,0 +1,633 @@
+r"""Start / goal selection benchmark (Tables I and II of the paper).
+
+    python -m jaxconn.bench [--task dual,dual_fixed] [--strategy random,joint,feature] \
+        [--planner cbirrt] [--scenes 100] [--time-limit 100] [--checkpoint runs/{task}] \
+        [--train-config-arg quick] [--out results]
+
+For each task: load its seeded scenes (``jaxconn.scenes.load_scenes``: 3
+obstacle boxes, start / goal object poses and their IK candidate sets),
+choose one start and one goal candidate per scene and strategy, and solve all
+``strategies x scenes`` queries in ONE batched ``cbirrt.plan`` call (or
+``--batch-scenes`` scenes at a time), obstacles being data of the compiled
+planner (``jaxconn.planning.tasks``).
+
+Strategies (among the candidates that pass the planner's start / goal check
+with its collision margin, so that no strategy picks a pair the planner
+would reject): ``random`` a uniform start and a uniform goal (seeded per
+scene), ``joint`` the pair with the smallest ``||q_s - q_g||``, ``feature`` the
+pair with the smallest feature distance of the task's trained FeatureModel
+(``--checkpoint``; trained first with ``jaxconn.train`` if missing).
+
+Time: the limit is the wall clock of the batch's search (compilation
+excluded): every query of the batch gets ``--time-limit`` seconds, and a
+query's time is the batch's elapsed time until the end of the chunk (about
+0.05 s) in which it was solved. Queries share the accelerator, so a query's
+time is its time inside the batch, not its time alone; with fewer queries
+running late in a batch each gets a larger share. Path post-processing
+(shortcutting, densification, re-validation) is excluded and recorded per
+batch.
+
+Outputs under ``--out`` (default results/):
+
+  <task>/<planner>_<strategy>.json   one record per (task, planner, strategy)
+  <task>/paths/<planner>_<strategy>_<scene>.npy   waypoints (L, n) float32
+  scenes_xml/<task>_<scene>.xml      the scene MJCF (obstacles placed)
+  table1.md, table2.md               Panda / Tocabi tables beside the paper's
+  success_rates.png                  bar chart of success rates
+
+Record (JSON): ``format`` 'jaxconn-bench', ``version``, ``task``,
+``planner``, ``strategy``, ``settings`` (must match on resume), ``environment``
+(device, versions, command) and ``queries``: scene index (str) -> {scene,
+success, status, time_s, iterations, steps, path_length, start_index,
+goal_index, num_start_candidates, num_goal_candidates, num_waypoints,
+waypoints (path of the .npy relative to the out dir, or null), obstacles
+[[centre, half], ...], scene_xml (relative), batch {queries, elapsed_s,
+postprocess_s}, check (null or a ``PathChecker`` report)}. Records are
+rewritten atomically after every batch; finished scenes are skipped when the
+command is re-run (resume).
+"""
+
+from __future__ import annotations
+
+import argparse
+import ast
+import dataclasses
+import json
+import math
+import os
+import pathlib
+import platform
+import subprocess
+import sys
+import tempfile
+import time
+from collections.abc import Callable, Sequence
+from typing import Any
+
+import numpy as np
+
+__all__ = ["PAPER_CBIRRT", "PANDA_TASKS", "STRATEGIES", "TOCABI_TASKS",
+           "main", "run_task", "select_pairs", "write_tables"]
+
+FORMAT, VERSION = "jaxconn-bench", 1
+STRATEGIES = ("random", "joint", "feature")
+PLANNERS = ("cbirrt", "latent")
+PANDA_TASKS = ("fixed_orientation", "dual", "dual_fixed", "triple")
+TOCABI_TASKS = ("tocabi_dual", "tocabi_dual_fixed")
+ALL_TASKS = PANDA_TASKS + TOCABI_TASKS
+STRATEGY_NAMES = {"random": "Random", "joint": "Joint-Space",
+                  "feature": "Feature-Space"}
+TASK_NAMES = {"fixed_orientation": "Fixed Orientation",
+              "dual": "Dual Manipulation",
+              "dual_fixed": "Dual Manipulation with Fixed Orientation",
+              "triple": "Triple Manipulation",
+              "tocabi_dual": "Tocabi Dual Manipulation",
+              "tocabi_dual_fixed": "Tocabi Dual Manipulation with Fixed Orientation"}
+# The paper's CBiRRT results (Tables I and II): (time mean, time std, success %).
+PAPER_CBIRRT = {
+    "fixed_orientation": {"random": (6.599, 11.533, 92), "joint": (6.986, 8.744, 100),
+                          "feature": (5.265, 5.221, 100)},
+    "dual": {"random": (37.403, 34.414, 31), "joint": (47.211, 26.268, 41),
+             "feature": (30.865, 28.612, 60)},
+    "dual_fixed": {"random": (33.988, 31.297, 27), "joint": (56.163, 25.422, 39),
+                   "feature": (32.552, 29.684, 48)},
+    "triple": {"random": (75.350, 0.000, 1), "joint": (56.031, 29.892, 6),
+               "feature": (32.370, 23.106, 10)},
+    "tocabi_dual": {"random": (7.351, 9.810, 34), "joint": (8.372, 13.162, 98),
+                    "feature": (6.909, 8.584, 98)},
+    "tocabi_dual_fixed": {"random": (25.963, 25.951, 18), "joint": (35.778, 25.378, 65),
+                          "feature": (38.341, 26.326, 80)},
+}
+
+
+class BenchError(RuntimeError):
+  """A benchmark input or record is unusable (the message says the fix)."""
+
+
+# ------------------------------------------------------------- selection ---
+
+
+def select_pairs(strategy: str, starts: np.ndarray, start_mask: np.ndarray,
+                 goals: np.ndarray, goal_mask: np.ndarray, *, seed: int = 0,
+                 scene_ids: Sequence[int] | None = None, model=None
+                 ) -> tuple[np.ndarray, np.ndarray]:
+  """starts (Q, K, n), start_mask (Q, K), goals (Q, G, n), goal_mask (Q, G) -> (i (Q,), j (Q,)).
+
+  Every query needs at least one start and one goal in its mask. ``random``
+  draws from ``default_rng((seed, scene_ids[q]))`` (scene_ids default
+  0..Q-1), so a scene's pick does not depend on the other scenes; ``feature``
+  needs ``model`` (a FeatureModel).
+  """
+  starts, goals = np.asarray(starts, np.float32), np.asarray(goals, np.float32)
+  smask, gmask = np.asarray(start_mask, bool), np.asarray(goal_mask, bool)
+  empty = ~smask.any(-1) | ~gmask.any(-1)
+  if empty.any():
+    raise ValueError(f"queries {np.flatnonzero(empty).tolist()} have no start "
+                     "or no goal candidate")
+  num = starts.shape[0]
+  if strategy == "random":
+    ids = range(num) if scene_ids is None else scene_ids
+    i, j = np.zeros(num, np.int64), np.zeros(num, np.int64)
+    for q, sid in enumerate(ids):
+      rng = np.random.default_rng((seed, int(sid)))
+      i[q] = rng.choice(np.flatnonzero(smask[q]))
+      j[q] = rng.choice(np.flatnonzero(gmask[q]))
+    return i, j
+  if strategy == "joint":
+    d = np.linalg.norm(starts[:, :, None].astype(np.float64)
+                       - goals[:, None].astype(np.float64), axis=-1)
+    d = np.where(smask[:, :, None] & gmask[:, None], d, np.inf)
+    k = d.reshape(num, -1).argmin(-1)
+    return k // goals.shape[1], k % goals.shape[1]
+  if strategy == "feature":
+    if model is None:
+      raise ValueError("the feature strategy needs a FeatureModel")
+    i, j, _ = model.select_pair(starts, goals, start_mask=smask, goal_mask=gmask)
+    return np.asarray(i, np.int64), np.asarray(j, np.int64)
+  raise ValueError(f"unknown strategy {strategy!r}; use one of {STRATEGIES}")
+
+
+# ------------------------------------------------------------ host utils ---
+
+
+def _atomic_write(path: pathlib.Path, write: Callable[[Any], None], mode="w"):
+  path.parent.mkdir(parents=True, exist_ok=True)
+  fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp", dir=path.parent)
+  try:
+    with os.fdopen(fd, mode) as f:
+      write(f)
+      f.flush()
+      os.fsync(f.fileno())
+    os.replace(tmp, path)
+  except BaseException:
+    pathlib.Path(tmp).unlink(missing_ok=True)
+    raise
+
+
+def _write_json(path: pathlib.Path, obj: Any):
+  _atomic_write(path, lambda f: json.dump(obj, f, indent=1, sort_keys=True))
+
+
+def _finite(x) -> float | None:
+  x = float(x)
+  return x if math.isfinite(x) else None
+
+
+def environment() -> dict[str, Any]:
+  """Device, library versions, git commit and command line."""
+  import jax
+  import jaxlib
+  import mujoco
+  dev = jax.devices()[0]
+  try:
+    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True,
+                            text=True, timeout=5, cwd=pathlib.Path(__file__).parent
+                            ).stdout.strip() or None
+  except (OSError, subprocess.SubprocessError):
+    commit = None
+  return {"device": f"{dev.platform}: {dev.device_kind} x{jax.device_count()}",
+          "jax": jax.__version__, "jaxlib": jaxlib.__version__,
+          "mujoco": mujoco.__version__, "numpy": np.__version__,
+          "python": platform.python_version(), "host_cpu": platform.processor()
+          or platform.machine(), "git_commit": commit,
+          "command": " ".join(["python -m jaxconn.bench"] + sys.argv[1:])
+          if sys.argv and sys.argv[0].endswith("bench.py") else " ".join(sys.argv)}
+
+
+def record_path(out: pathlib.Path, task: str, planner: str, strategy: str) -> pathlib.Path:
+  return out / task / f"{planner}_{strategy}.json"
+
+
+def load_record(path: pathlib.Path, settings: dict, head: dict) -> dict:
+  """Existing record (settings must match) or a fresh one."""
+  if not path.exists():
+    return {**head, "format": FORMAT, "version": VERSION, "settings": settings,
+            "queries": {}}
+  try:
+    rec = json.loads(path.read_text())
+  except ValueError as e:
+    raise BenchError(f"{path}: unreadable record ({e}); delete it to re-run") from e
+  if rec.get("format") != FORMAT:
+    raise BenchError(f"{path} is not a jaxconn benchmark record")
+  if rec["settings"] != settings:
+    diff = {k: (rec["settings"].get(k), v) for k, v in settings.items()
+            if rec["settings"].get(k) != v}
+    raise BenchError(f"{path} was made with other settings {diff} (old, new): "
+                     "use another --out or delete the record to start over")
+  return rec
+
+
+# ---------------------------------------------------------------- inputs ---
+
+
+def load_scenes(task_name: str, path: str | None = None):
+  """-> the task's Scenes (``jaxconn.scenes.load_scenes``)."""
+  try:
+    from jaxconn import scenes as scenes_lib
+  except ImportError as e:
+    raise BenchError("jaxconn.scenes is not available; it provides the seeded "
+                     f"benchmark scenes ({e})") from e
+  return scenes_lib.load_scenes(task_name, path)
+
+
+def _config_estimate(spec: str) -> str:
+  """The runtime lines of a packaged config's docstring ('Full:' / 'Quick:')."""
+  from jaxconn import config_utils
+  try:
+    src = pathlib.Path(config_utils.resolve_config_path(spec.partition(":")[0])).read_text()
+    doc = ast.get_docstring(ast.parse(src)) or ""
+  except (OSError, ValueError, SyntaxError):
+    return "unknown"
+  want = "Quick:" if spec.endswith(":quick") else "Full:"
+  paras = [" ".join(p.split()) for p in doc.split("\n\n")]
+  return next((p for p in paras if want in p), "unknown")
+
+
+def ensure_model(task_name: str, checkpoint: str, train_arg: str | None,
+                 log=print):
+  """-> FeatureModel from ``checkpoint`` (a run dir or bundle); trains it first if missing."""
+  from jaxconn import query
+  path = pathlib.Path(checkpoint.format(task=task_name))
+  bundle = path / query.BUNDLE_NAME if path.suffix != ".bundle" else path
+  if not bundle.is_file():
+    from jaxconn import config_utils, train
+    spec = f"{task_name}.py" + (f":{train_arg}" if train_arg else "")
+    workdir = bundle.parent
+    log(f"[bench] no model bundle at {bundle}: training one first with "
+        f"--config {spec} into {workdir} (the config's estimate: "
+        f"{_config_estimate(spec)})")
+    t0 = time.perf_counter()
+    train.train_and_evaluate(config_utils.load_config(spec), workdir)
+    log(f"[bench] trained {task_name} in {time.perf_counter() - t0:.0f} s")
+  fm = query.FeatureModel.load(bundle)
+  if fm.task != task_name:
+    raise BenchError(f"{bundle} is a model of task {fm.task!r}, not {task_name!r}")
+  return fm, str(bundle)
+
+
+# ------------------------------------------------------------------ core ---
+
+
+@dataclasses.dataclass
+class Query:
+  scene: int
+  strategy: str
+  start_index: int = -1
+  goal_index: int = -1
+
+
+def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
+             planner: str = "cbirrt", num_scenes: int = 100,
+             time_limit: float = 100.0, out: str | os.PathLike = "results",
+             checkpoint: str = "runs/{task}", train_arg: str | None = None,
+             scenes=None, seed: int = 0, batch_scenes: int | None = None,
+             check: int = 10, capacity: int = 8192, progress: bool = True,
+             planner_overrides: dict | None = None, scenes_path: str | None = None,
+             plan_fn: Callable | None = None, log=print) -> dict[str, dict]:
+  """Runs (or resumes) one task's queries; -> {strategy: record}.
+
+  ``scenes`` overrides ``load_scenes(task_name, scenes_path)``;
+  ``planner_overrides`` are ``CBiRRTConfig`` fields (recorded in the
+  settings); ``plan_fn`` overrides
+  ``cbirrt.plan`` (same signature; tests); ``check`` successful paths per
+  strategy are re-checked with ``PathChecker`` (seeded sample).
+  """
+  if planner != "cbirrt":
+    raise NotImplementedError(
+        f"planner {planner!r}: not implemented: latent motion planner "
+        "(only 'cbirrt' is available)" if planner == "latent" else
+        f"unknown planner {planner!r}; use one of {PLANNERS}")
+  for s in strategies:
+    if s not in STRATEGIES:
+      raise ValueError(f"unknown strategy {s!r}; use one of {STRATEGIES}")
+  import jax
+  import jax.numpy as jnp
+  from tqdm.auto import tqdm
+
+  from jaxconn import tasks
+  from jaxconn.planning import cbirrt
+  from jaxconn.planning import check as check_lib
+  from jaxconn.planning import tasks as ptasks
+
+  out = pathlib.Path(out)
+  task = tasks.get_task(task_name)
+  if scenes is None:
+    scenes = load_scenes(task_name, scenes_path)
+  num = min(int(num_scenes), len(scenes.obstacles))
+  cfg = ptasks.planner_config(**{"capacity": capacity, **(planner_overrides or {})})
+  fns = ptasks.task_fns(task)
+  settings = {"time_limit": float(time_limit), "seed": int(seed),
+              "tol": ptasks.DEFAULT_TOL, "margin": ptasks.DEFAULT_MARGIN,
+              "planner_config": dataclasses.asdict(cfg)}
+  env = environment()
+  records, heads = {}, {}
+  for s in strategies:
+    heads[s] = {"task": task_name, "planner": planner, "strategy": s}
+    records[s] = load_record(record_path(out, task_name, planner, s), settings, heads[s])
+  todo = [Query(i, s) for i in range(num) for s in strategies
+          if str(i) not in records[s]["queries"]]
+  if not todo:
+    log(f"[bench] {task_name}: all {num} scenes x {len(strategies)} strategies done")
+    return records
+
+  pending = sorted({q.scene for q in todo})
+  xml_dir = out / "scenes_xml"
+  xml = {}
+  for i in pending:
+    xml[i] = xml_dir / f"{task_name}_{i}.xml"
+    if not xml[i].exists():
+      if hasattr(scenes, "export_xml"):
+        scenes.export_xml(i, xml[i])
+      else:
+        task.export_xml(xml[i], obstacles=np.asarray(scenes.obstacles[i]))
+
+  # Candidates the planner accepts as start / goal.
+  params = [ptasks.scene_params(task, np.asarray(scenes.obstacles[i])) for i in pending]
+  batch_params = ptasks.stack_params(params)
+  ok_fn = ptasks.candidate_ok(task, fns)
+  sq = np.asarray(scenes.start_q, np.float32)[pending]
+  gq = np.asarray(scenes.goal_q, np.float32)[pending]
+  smask = np.asarray(scenes.start_mask, bool)[pending] & np.asarray(ok_fn(sq, batch_params))
+  gmask = np.asarray(scenes.goal_mask, bool)[pending] & np.asarray(ok_fn(gq, batch_params))
+  row = {i: r for r, i in enumerate(pending)}
+  have = smask.any(-1) & gmask.any(-1)
+
+  model, bundle = None, None
+  if any(q.strategy == "feature" for q in todo):
+    model, bundle = ensure_model(task_name, checkpoint, train_arg, log=log)
+  for s in strategies:
+    rows = [r for r, i in enumerate(pending) if have[r]]
+    if not rows:
+      continue
+    i, j = select_pairs(s, sq[rows], smask[rows], gq[rows], gmask[rows], seed=seed,
+                        scene_ids=[pending[r] for r in rows], model=model)
+    pick = {pending[r]: (int(a), int(b)) for r, a, b in zip(rows, i, j)}
+    for q in todo:
+      if q.strategy == s and q.scene in pick:
+        q.start_index, q.goal_index = pick[q.scene]
+  if "feature" in records and bundle is not None:
+    records["feature"]["checkpoint"] = bundle
+
+  plannable = [q for q in todo if q.start_index >= 0]
+  for q in todo:
+    if q.start_index < 0:  # no candidate the planner accepts: a failure
+      _store(records[q.strategy], q, task_name, scenes, xml[q.scene], out, None,
+             smask[row[q.scene]].sum(), gmask[row[q.scene]].sum(), None, None)
+  chunk = len(pending) if not batch_scenes else int(batch_scenes)
+  groups = [pending[k:k + chunk] for k in range(0, len(pending), chunk)]
+  bar = tqdm(total=len(plannable), desc=f"{task_name} {planner}", unit="query",
+             disable=not progress, dynamic_ncols=True)
+  plan_fn = plan_fn or cbirrt.plan
+  root = jax.random.PRNGKey(seed)
+  for group in groups:
+    batch = [q for q in plannable if q.scene in set(group)]
+    if not batch:
+      continue
+    starts = np.stack([sq[row[q.scene], q.start_index] for q in batch])
+    goals = np.stack([gq[row[q.scene], q.goal_index] for q in batch])
+    bparams = jax.tree.map(lambda x: x[np.array([row[q.scene] for q in batch])],
+                           batch_params)
+    keys = jnp.stack([jax.random.fold_in(jax.random.fold_in(root, q.scene),
+                                         STRATEGIES.index(q.strategy)) for q in batch])
+    done0 = bar.n
+
+    def on_progress(p, done0=done0):
+      bar.n = done0 + int(np.sum(p.status != cbirrt.Status.TIMEOUT))
+      bar.set_postfix(t=f"{p.elapsed_s:.0f}s", solved=int(np.sum(
+          p.status == cbirrt.Status.SOLVED)), refresh=False)
+      bar.refresh()
+
+    log(f"[bench] {task_name}: planning {len(batch)} queries ({len(group)} scenes) "
+        f"in one batch, {time_limit:g} s limit (compiling first)")
+    res = plan_fn(fns, cfg, starts, goals, bparams, task.lower, task.upper, keys,
+                  time_limit=float(time_limit), progress=on_progress if progress else None)
+    bar.n = done0 + len(batch)
+    bar.refresh()
+    info = {"queries": len(batch), "elapsed_s": float(res.elapsed_s),
+            "postprocess_s": float(res.postprocess_s)}
+    for b, q in enumerate(batch):
+      _store(records[q.strategy], q, task_name, scenes, xml[q.scene], out,
+             (res, b, info), smask[row[q.scene]].sum(), gmask[row[q.scene]].sum(),
+             starts[b], goals[b])
+    if check:
+      _check_sample(records, batch, task, out, check, seed, check_lib, starts, goals)
+    for s in strategies:
+      records[s]["environment"] = env
+      _write_json(record_path(out, task_name, planner, s), records[s])
+  bar.close()
+  return records
+
+
+def _store(rec, q: Query, task_name, scenes, xml_path, out, result, n_start, n_goal,
+           start, goal):
+  entry = {"scene": q.scene, "start_index": q.start_index, "goal_index": q.goal_index,
+           "num_start_candidates": int(n_start), "num_goal_candidates": int(n_goal),
+           "obstacles": np.asarray(scenes.obstacles[q.scene], float).tolist(),
+           "scene_xml": os.path.relpath(xml_path, out), "check": None}
+  if result is None:
+    entry.update(success=False, status="NO_CANDIDATES", time_s=None, iterations=0,
+                 steps=0, path_length=None, num_waypoints=0, waypoints=None, batch=None)
+  else:
+    res, b, info = result
+    from jaxconn.planning import cbirrt
+    path = np.asarray(res.paths[b], np.float32)
+    rel = None
+    if bool(res.success[b]):
+      rel = pathlib.Path(task_name) / "paths" / f"{rec['planner']}_{q.strategy}_{q.scene}.npy"
+      _atomic_write(out / rel, lambda f: np.save(f, path), mode="wb")
+      rel = str(rel)
+    entry.update(success=bool(res.success[b]), status=cbirrt.Status(int(res.status[b])).name,
+                 time_s=_finite(res.time_s[b]), iterations=int(res.iterations[b]),
+                 steps=int(res.steps[b]), path_length=_finite(res.path_length[b]),
+                 num_waypoints=int(len(path)), waypoints=rel, batch=info)
+  rec["queries"][str(q.scene)] = entry
+
+
+def _check_sample(records, batch, task, out, per_strategy, seed, check_lib, starts, goals):
+  """Re-checks up to ``per_strategy`` successful paths per strategy with MuJoCo."""
+  rng = np.random.default_rng(seed)
+  index = {(q.scene, q.strategy): b for b, q in enumerate(batch)}
+  for s, rec in records.items():
+    ok = [q.scene for q in batch if q.strategy == s and rec["queries"][str(q.scene)]["success"]]
+    for scene in rng.permutation(ok)[:per_strategy]:
+      e = rec["queries"][str(scene)]
+      b = index[(int(scene), s)]
+      checker = check_lib.PathChecker(task, out / e["scene_xml"])
+      report = checker.check(np.load(out / e["waypoints"]), starts[b], goals[b])
+      e["check"] = report.as_dict()
+
+
+# ---------------------------------------------------------------- tables ---
+
+
+def _stats(rec: dict, num_scenes: int | None = None) -> dict:
+  qs = list(rec["queries"].values())
+  if num_scenes is not None:
+    qs = [q for q in qs if q["scene"] < num_scenes]
+  times = np.array([q["time_s"] for q in qs if q["success"]], float)
+  checked = [q["check"] for q in qs if q.get("check")]
+  return {"n": len(qs), "success": sum(q["success"] for q in qs),
+          "rate": 100.0 * np.mean([q["success"] for q in qs]) if qs else math.nan,
+          "mean": times.mean() if len(times) else math.nan,
+          "std": times.std() if len(times) else math.nan,
+          "length": np.mean([q["path_length"] for q in qs if q["success"]])
+          if len(times) else math.nan,
+          "no_candidates": sum(q["status"] == "NO_CANDIDATES" for q in qs),
+          "checked": len(checked), "check_ok": sum(c["ok"] for c in checked)}
+
+
+def _read_records(out: pathlib.Path, planner: str) -> dict[str, dict[str, dict]]:
+  recs: dict[str, dict[str, dict]] = {}
+  for path in sorted(out.glob(f"*/{planner}_*.json")):
+    rec = json.loads(path.read_text())
+    if rec.get("format") == FORMAT:
+      recs.setdefault(rec["task"], {})[rec["strategy"]] = rec
+  return recs
+
+
+def _fmt(mean, std):
+  return "-" if not math.isfinite(mean) else f"{mean:.3f} ± {std:.3f}"
+
+
+def write_tables(out: str | os.PathLike = "results", planner: str = "cbirrt") -> list[pathlib.Path]:
+  """Writes table1.md (Panda), table2.md (Tocabi) and success_rates.png from the records."""
+  out = pathlib.Path(out)
+  recs = _read_records(out, planner)
+  written = []
+  for name, task_list, title in (
+      ("table1.md", PANDA_TASKS, "Table I: Franka Panda"),
+      ("table2.md", TOCABI_TASKS, "Table II: Tocabi")):
+    present = [t for t in task_list if t in recs]
+    if not present:
+      continue
+    lines = [f"# {title} — start/goal selection with {planner.upper()} (ours vs paper)", ""]
+    for t in present:
+      any_rec = next(iter(recs[t].values()))
+      env, st = any_rec.get("environment", {}), any_rec["settings"]
+      lines.append(
+          f"- `{t}`: device {env.get('device')}, jax {env.get('jax')}, mujoco "
+          f"{env.get('mujoco')}, commit {env.get('git_commit')}; "
+          f"{max(_stats(r)['n'] for r in recs[t].values())} scenes, "
+          f"{st['time_limit']:g} s limit (batch wall clock), tol {st['tol']:g}, "
+          f"margin {st['margin']:g} m, step {st['planner_config']['step']:g} rad; "
+          f"command `{env.get('command')}`")
+    lines += ["", "Times: mean ± std over successful queries (s; ours: time inside "
+              "the batched call, see jaxconn.bench). Paper: CBiRRT, 100 scenes, 100 s, "
+              "RTX 4080. Check: successful paths re-checked with MuJoCo (passed/checked).",
+              "",
+              "| Task | Method | Time (s) | Success (%) | n | Path length (rad) | Check | "
+              "Paper time (s) | Paper success (%) |",
+              "|---|---|---|---|---|---|---|---|---|"]
+    for t in present:
+      for s in STRATEGIES:
+        if s not in recs[t]:
+          continue
+        st = _stats(recs[t][s])
+        pm, ps, pr = PAPER_CBIRRT[t][s]
+        extra = f" ({st['no_candidates']} w/o candidates)" if st["no_candidates"] else ""
+        length = "-" if not math.isfinite(st["length"]) else f"{st['length']:.2f}"
+        lines.append(
+            f"| {TASK_NAMES[t]} | {STRATEGY_NAMES[s]} | {_fmt(st['mean'], st['std'])} | "
+            f"{st['rate']:.0f}{extra} | {st['n']} | "
+            f"{length} | "
+            f"{st['check_ok']}/{st['checked']} | {pm:.3f} ± {ps:.3f} | {pr} |")
+    path = out / name
+    _atomic_write(path, lambda f: f.write("\n".join(lines) + "\n"))
+    written.append(path)
+  if recs:
+    written.append(_bar_chart(out, recs))
+  return written
+
+
+def _bar_chart(out: pathlib.Path, recs) -> pathlib.Path:
+  import matplotlib
+  matplotlib.use("Agg")
+  import matplotlib.pyplot as plt
+  present = [t for t in ALL_TASKS if t in recs]
+  fig, ax = plt.subplots(figsize=(1.9 * len(present) + 2, 3.6))
+  width = 0.13
+  colors = {"random": "tab:gray", "joint": "tab:blue", "feature": "tab:orange"}
+  for k, s in enumerate(STRATEGIES):
+    x = np.arange(len(present)) + (k - 1) * 2 * width
+    ours = [_stats(recs[t][s])["rate"] if s in recs[t] else np.nan for t in present]
+    paper = [PAPER_CBIRRT[t][s][2] for t in present]
+    ax.bar(x - width / 2, ours, width, color=colors[s], label=f"{STRATEGY_NAMES[s]} (ours)")
+    ax.bar(x + width / 2, paper, width, color=colors[s], alpha=0.35, hatch="//",
+           label=f"{STRATEGY_NAMES[s]} (paper)")
+  ax.set_xticks(np.arange(len(present)), [t.replace("_", "\n") for t in present], fontsize=8)
+  ax.set_ylabel("success rate (%)")
+  ax.set_ylim(0, 105)
+  ax.legend(fontsize=7, ncol=3, loc="upper right")
+  ax.set_title("CBiRRT success rate by start/goal selection")
+  fig.tight_layout()
+  path = out / "success_rates.png"
+  tmp = path.with_suffix(".tmp.png")
+  fig.savefig(tmp, dpi=120)
+  plt.close(fig)
+  os.replace(tmp, path)
+  return path
+
+
+# ------------------------------------------------------------------- CLI ---
+
+
+def _csv(text: str, valid: Sequence[str], what: str) -> list[str]:
+  items = [x.strip() for x in text.split(",") if x.strip()]
+  bad = [x for x in items if x not in valid]
+  if bad or not items:
+    raise SystemExit(f"jaxconn.bench: unknown {what} {bad or text!r}; valid: "
+                     f"{', '.join(valid)}")
+  return items
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+  p = argparse.ArgumentParser(prog="python -m jaxconn.bench", description=__doc__.split("\n\n")[0],
+                              formatter_class=argparse.RawDescriptionHelpFormatter)
+  p.add_argument("--task", default=",".join(ALL_TASKS), help="comma list of tasks")
+  p.add_argument("--strategy", default=",".join(STRATEGIES), help="comma list of strategies")
+  p.add_argument("--planner", default="cbirrt", help="cbirrt (latent: not implemented)")
+  p.add_argument("--scenes", type=int, default=100, help="scenes per task (first N)")
+  p.add_argument("--time-limit", type=float, default=100.0,
+                 help="seconds per query = wall clock of the batched search")
+  p.add_argument("--checkpoint", default="runs/{task}",
+                 help="run dir or bundle; '{task}' is replaced (default runs/{task})")
+  p.add_argument("--train-config-arg", default=None, choices=["quick"],
+                 help="train missing models with <task>.py:quick")
+  p.add_argument("--out", default="results", help="output directory")
+  p.add_argument("--scenes-path", default=None,
+                 help="scene .npz or folder (default: jaxconn.scenes' packaged files)")
+  p.add_argument("--batch-scenes", type=int, default=0,
+                 help="scenes per batched plan call (0: all in one)")
+  p.add_argument("--check", type=int, default=10,
+                 help="successful paths per strategy re-checked with MuJoCo")
+  p.add_argument("--capacity", type=int, default=8192, help="tree capacity (nodes)")
+  p.add_argument("--seed", type=int, default=0)
+  p.add_argument("--tables-only", action="store_true", help="only rewrite the tables")
+  p.add_argument("--no-progress", action="store_true")
+  args = p.parse_args(argv)
+  tasks_ = _csv(args.task, ALL_TASKS, "task")
+  strategies = _csv(args.strategy, STRATEGIES, "strategy")
+  if args.planner not in PLANNERS:
+    raise SystemExit(f"jaxconn.bench: unknown planner {args.planner!r}; valid: "
+                     f"{', '.join(PLANNERS)}")
+  if args.planner != "cbirrt":
+    raise SystemExit("jaxconn.bench: not implemented: latent motion planner "
+                     "(use --planner cbirrt)")
+  if not args.tables_only:
+    for t in tasks_:
+      try:
+        run_task(t, strategies=strategies, planner=args.planner, num_scenes=args.scenes,
+                 time_limit=args.time_limit, out=args.out, checkpoint=args.checkpoint,
+                 train_arg=args.train_config_arg, seed=args.seed,
+                 batch_scenes=args.batch_scenes or None, check=args.check,
+                 capacity=args.capacity, progress=not args.no_progress,
+                 scenes_path=args.scenes_path)
+      except BenchError as e:
+        raise SystemExit(f"jaxconn.bench: {e}") from e
+  for path in write_tables(args.out, args.planner):
+    print(f"[bench] wrote {path}")
+  return 0
+
+
+if __name__ == "__main__":
+  sys.exit(main())

@@ -1,0 +1,229 @@
+"""Benchmark pipeline: real-task planning checked by MuJoCo's C API, strategies, records, tables.
+
+The real-task test compiles the planner for fixed_orientation (about a minute on a 2-core
+CPU); the dual_fixed one runs only with JAXCONN_SLOW_TESTS=1 (minutes on a CPU, run it on a
+GPU). Scenes come from a small stand-in with the arrays of ``jaxconn.scenes.Scenes``
+(candidates from ``ik.solve_batch``), so the tests do not depend on packaged scene files.
+"""
+
+import dataclasses
+import json
+import os
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+import pytest
+
+from jaxconn import bench, ik, query, tasks
+from jaxconn.nn import models
+from jaxconn.planning import cbirrt
+from jaxconn.planning import check as check_lib
+from jaxconn.planning import tasks as ptasks
+
+SLOW = os.environ.get("JAXCONN_SLOW_TESTS") == "1"
+# Cheap planner settings for the CPU (fewer compiled edge sizes, no shortcutting).
+TEST_PLANNER = dict(step=0.05, lam=2.0, shortcut_iters=0)
+FAR = [[-1.6, 0.0, 0.1], [-1.6, 1.0, 0.1], [-1.6, -1.0, 0.1]]  # obstacles out of reach
+
+
+@dataclasses.dataclass
+class StandInScenes:
+  """The arrays of jaxconn.scenes.Scenes, for a few easy scenes."""
+  task_name: str
+  obstacles: np.ndarray
+  start_pos: np.ndarray
+  start_mat: np.ndarray
+  goal_pos: np.ndarray
+  goal_mat: np.ndarray
+  start_q: np.ndarray
+  start_mask: np.ndarray
+  goal_q: np.ndarray
+  goal_mask: np.ndarray
+
+  def export_xml(self, i, path):
+    return tasks.get_task(self.task_name).export_xml(path, obstacles=self.obstacles[i])
+
+
+def stand_in_scenes(name, num=2, seed=0, restarts=8):
+  """Scenes whose start / goal object poses come from valid projected configurations (so IK
+  has solutions); candidates = that configuration + distinct IK solutions from `restarts` seeds."""
+  task = tasks.get_task(name)
+  fns = ptasks.task_fns(task)
+  key = jax.random.PRNGKey(seed)
+  obstacles = np.array([[c, [0.05, 0.05, 0.05]] for c in FAR])
+  sp = ptasks.stack_params([ptasks.scene_params(task, obstacles)])
+  q, _, _ = jax.jit(jax.vmap(lambda x: task.project(x, tol=1e-4)))(task.random_q(key, (128,)))
+  ok = np.asarray(ptasks.candidate_ok(task, fns)(q[None], sp)[0])
+  q = np.asarray(q)[ok][:2 * num]
+  assert len(q) == 2 * num, "too few valid projected configurations"
+  pos, mat = jax.vmap(task.object_pose)(jnp.asarray(q))
+  boxes, active = task.scene_boxes(obstacles)
+  qi, keep, _ = ik.solve_batch(task, key, pos, mat, jnp.asarray(boxes, jnp.float32),
+                               jnp.asarray(active), restarts=restarts, max_iters=50)
+  cand = np.concatenate([q[:, None], np.asarray(qi)], 1).astype(np.float32)
+  mask = np.concatenate([np.ones((len(q), 1), bool), np.asarray(keep)], 1)
+  pos, mat = np.asarray(pos, np.float64), np.asarray(mat, np.float64)
+  return StandInScenes(name, np.repeat(obstacles[None], num, 0), pos[0::2], mat[0::2], pos[1::2],
+                       mat[1::2], cand[0::2], mask[0::2], cand[1::2], mask[1::2])
+
+
+@pytest.fixture(scope="module")
+def bundle_dir(tmp_path_factory):
+  """An untrained FeatureModel for fixed_orientation (plumbing only)."""
+  task = tasks.get_task("fixed_orientation")
+  cfg = dict(hidden=(16, 16), feature_dim=4, proj_hidden=4, proj_dim=2)
+  variables = models.init_variables(models.ConnectivityModel(**cfg), jax.random.key(0),
+                                    np.random.default_rng(0).uniform(task.lower, task.upper, (50, task.n)))
+  run = tmp_path_factory.mktemp("run")
+  query.save_bundle(run, variables, task="fixed_orientation", n=task.n, model=cfg)
+  return run
+
+
+# ------------------------------------------------------------- strategies ---
+
+
+def test_select_pairs_respect_masks_and_match_references(bundle_dir):
+  rng = np.random.default_rng(1)
+  starts, goals = rng.normal(size=(5, 6, 7)), rng.normal(size=(5, 4, 7))
+  smask, gmask = rng.random((5, 6)) < 0.5, rng.random((5, 4)) < 0.5
+  smask[:, 0] = gmask[:, -1] = True
+  fm = query.FeatureModel.load(bundle_dir)
+  for s in bench.STRATEGIES:
+    i, j = bench.select_pairs(s, starts, smask, goals, gmask, model=fm, scene_ids=range(10, 15))
+    assert smask[np.arange(5), i].all() and gmask[np.arange(5), j].all(), s
+  i, j = bench.select_pairs("joint", starts, smask, goals, gmask)
+  for q in range(5):
+    d = [(np.linalg.norm(starts[q, a] - goals[q, b]), a, b) for a in range(6) for b in range(4)
+         if smask[q, a] and gmask[q, b]]
+    assert (i[q], j[q]) == min(d)[1:]
+  fi, fj, _ = fm.select_pair(starts, goals, start_mask=smask, goal_mask=gmask, metric="joint")
+  np.testing.assert_array_equal((i, j), (fi, fj))
+  i, j = bench.select_pairs("feature", starts, smask, goals, gmask, model=fm)
+  f_s, f_g = np.asarray(fm.embed(starts)), np.asarray(fm.embed(goals))
+  for q in range(5):
+    d = np.linalg.norm(f_s[q][:, None] - f_g[q][None], axis=-1)
+    d[~smask[q]] = np.inf
+    d[:, ~gmask[q]] = np.inf
+    assert d[i[q], j[q]] <= d.min() + 1e-5
+  # Random: a scene's pick depends on (seed, scene id) only.
+  a = bench.select_pairs("random", starts, smask, goals, gmask, scene_ids=range(10, 15))
+  b = bench.select_pairs("random", starts[2:], smask[2:], goals[2:], gmask[2:], scene_ids=range(12, 15))
+  np.testing.assert_array_equal(np.stack(a)[:, 2:], np.stack(b))
+  with pytest.raises(ValueError, match="no start"):
+    bench.select_pairs("joint", starts, np.zeros_like(smask), goals, gmask)
+
+
+def test_cli_rejects_latent_and_unknown_names():
+  with pytest.raises(SystemExit, match="not implemented: latent motion planner"):
+    bench.main(["--planner", "latent", "--task", "dual"])
+  with pytest.raises(SystemExit, match="valid: cbirrt, latent"):
+    bench.main(["--planner", "rrtstar"])
+  with pytest.raises(SystemExit, match="unknown task"):
+    bench.main(["--task", "quadruple"])
+  with pytest.raises(NotImplementedError, match="latent motion planner"):
+    bench.run_task("dual", planner="latent")
+
+
+# ------------------------------------------------------------ real tasks ---
+
+
+def _run_and_check(name, tmp_path, bundle=None, time_limit=20.0):
+  scenes = stand_in_scenes(name)
+  strategies = ("random", "joint") + (("feature",) if bundle else ())
+  records = bench.run_task(name, strategies=strategies, num_scenes=2, time_limit=time_limit,
+                           out=tmp_path, checkpoint=str(bundle), scenes=scenes, check=2,
+                           capacity=512, planner_overrides=TEST_PLANNER, progress=False)
+  task = tasks.get_task(name)
+  solved = 0
+  for s, rec in records.items():
+    on_disk = json.loads(bench.record_path(tmp_path, name, "cbirrt", s).read_text())
+    assert on_disk["queries"].keys() == {"0", "1"} and on_disk["environment"]["device"]
+    for key, e in on_disk["queries"].items():
+      i = int(key)
+      assert e["obstacles"] == scenes.obstacles[i].tolist()
+      start = scenes.start_q[i, e["start_index"]]
+      goal = scenes.goal_q[i, e["goal_index"]]
+      assert scenes.start_mask[i, e["start_index"]] and scenes.goal_mask[i, e["goal_index"]]
+      if not e["success"]:
+        continue
+      solved += 1
+      path = np.load(tmp_path / e["waypoints"])
+      assert e["check"] is not None and e["check"]["ok"], e["check"]
+      report = check_lib.PathChecker(task, tmp_path / e["scene_xml"]).check(path, start, goal)
+      assert report.ok, report.problems
+      assert report.num_points > len(path)  # segments were subdivided
+      assert abs(e["path_length"] - np.linalg.norm(np.diff(path.astype(np.float64), axis=0),
+                                                   axis=-1).sum()) < 1e-3
+  assert solved >= 2, "expected at least two of the easy queries to be solved"
+  return scenes, records
+
+
+def test_fixed_orientation_paths_pass_mujoco_check_and_resume(tmp_path, bundle_dir):
+  name = "fixed_orientation"
+  scenes, records = _run_and_check(name, tmp_path, bundle_dir)
+  task = tasks.get_task(name)
+  # The checker rejects broken paths: a moved waypoint, a wrong start, an obstacle in the way.
+  e = next(e for r in records.values() for e in r["queries"].values() if e["success"])
+  path = np.load(tmp_path / e["waypoints"])
+  start = scenes.start_q[e["scene"], e["start_index"]]
+  checker = check_lib.PathChecker(task, tmp_path / e["scene_xml"])
+  bent = path.copy()
+  bent[len(path) // 2, 1] += 0.05  # joint 0 (about world z) keeps the cup upright
+  assert any("residual" in p for p in checker.check(bent).problems)
+  assert any("start" in p for p in checker.check(path, start + 1e-3, None).problems)
+  mid = path[len(path) // 2]
+  checker.residual(mid)
+  tcp = checker.data.site_xpos[checker.tcp[0]].copy()
+  blocked = check_lib.PathChecker(task, task.mj_model(np.array([[tcp, [0.03] * 3]])))
+  assert any("collision" in p for p in blocked.check(path).problems)
+  # Resume: nothing left to plan; other settings are refused.
+  def no_plan(*a, **k):
+    raise AssertionError("planned again")
+  again = bench.run_task(name, strategies=tuple(records), num_scenes=2, time_limit=20.0, out=tmp_path,
+                         checkpoint=str(bundle_dir), scenes=scenes, capacity=512,
+                         planner_overrides=TEST_PLANNER, progress=False, plan_fn=no_plan)
+  assert again.keys() == records.keys()
+  with pytest.raises(bench.BenchError, match="other settings"):
+    bench.run_task(name, strategies=("joint",), num_scenes=2, time_limit=5.0, out=tmp_path,
+                   scenes=scenes, capacity=512, planner_overrides=TEST_PLANNER, progress=False,
+                   plan_fn=no_plan)
+  written = bench.write_tables(tmp_path)
+  assert [p.name for p in written] == ["table1.md", "success_rates.png"]
+  table = (tmp_path / "table1.md").read_text()
+  assert "| Fixed Orientation | Feature-Space |" in table and "| 100 |" in table  # paper's 100 %
+  assert "6.599 ± 11.533" in table and "2 scenes" in table
+
+
+@pytest.mark.skipif(not SLOW, reason="minutes of compilation on a CPU; JAXCONN_SLOW_TESTS=1")
+def test_dual_fixed_paths_pass_mujoco_check(tmp_path):
+  _run_and_check("dual_fixed", tmp_path, time_limit=30.0)
+
+
+def test_record_survives_partial_runs(tmp_path):
+  """A fake planner: records are written per batch, finished scenes skipped, failures kept."""
+  name = "fixed_orientation"
+  task = tasks.get_task(name)
+  scenes = stand_in_scenes(name, num=2)
+  calls = []
+
+  def fake_plan(fns, cfg, starts, goals, params, lower, upper, keys, **kw):
+    calls.append(len(starts))
+    b = len(starts)
+    paths = [np.stack([s, g]) if k % 2 == 0 else np.zeros((0, task.n), np.float32)
+             for k, (s, g) in enumerate(zip(starts, goals))]
+    ok = np.arange(b) % 2 == 0
+    return cbirrt.PlanResult(
+        success=ok, status=np.where(ok, 1, 0), time_s=np.where(ok, 0.5, np.nan),
+        iterations=np.full(b, 3), steps=np.full(b, 9), tree_sizes=np.ones((b, 2), int),
+        paths=paths, path_length=np.where(ok, 1.0, np.nan), elapsed_s=1.0, postprocess_s=0.1)
+
+  kw = dict(strategies=("random", "joint"), time_limit=1.0, out=tmp_path, scenes=scenes,
+            check=0, progress=False, plan_fn=fake_plan, batch_scenes=1)
+  bench.run_task(name, num_scenes=1, **kw)
+  bench.run_task(name, num_scenes=2, **kw)
+  assert calls == [2, 2]  # scene 0 then only scene 1
+  rec = json.loads(bench.record_path(tmp_path, name, "cbirrt", "joint").read_text())
+  assert sorted(rec["queries"]) == ["0", "1"]
+  assert {q["status"] for q in rec["queries"].values()} <= {"SOLVED", "TIMEOUT"}
+  assert not list(tmp_path.rglob("*.tmp"))
