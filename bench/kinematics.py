@@ -62,6 +62,7 @@ DATASET_TARGET_S = 60.0      # 50,000-sample dual_fixed dataset on one GPU
 IK_RESTARTS, IK_ITERS = 4, 150   # as jaxconn.data's defaults
 PROJECT_ITERS = 50               # Task.project's default
 ACCURACY_CONFIGS = 1000
+IK_REACH_POSES = {"cpu": 100, "gpu": 2000, "quick": 16}   # poses of random valid q
 
 # Batch sizes (configurations; IK: poses, each with IK_RESTARTS seeds).
 BATCHES = {
@@ -288,6 +289,23 @@ def bench_jax_ops(task, batches: dict, ceil: dict, key, log) -> dict:
 
 # ----------------------------------------------------------------------------------------
 # MuJoCo C peer and accuracy.
+def ik_reachable(task, key, num: int, restarts: int = 64, max_iters: int = 200) -> dict:
+  """IK success on poses of random valid configurations (the >= 99% target of issue 2)."""
+  q0 = task.random_q(key, (max(8 * num, 256),))
+  qp, ok, _ = jax.jit(jax.vmap(task.project))(q0)
+  valid = np.asarray(ok & jax.vmap(task.is_valid)(qp))
+  q_ref = np.asarray(qp)[valid][:num]
+  pos, mat = jax.vmap(task.object_pose)(jnp.asarray(q_ref))
+  t0 = time.perf_counter()
+  _, keep, _ = ik_lib.solve_batch(task, jax.random.fold_in(key, 1), pos, mat,
+                                  restarts=restarts, max_iters=max_iters)
+  keep = np.asarray(keep)
+  return {"poses": int(len(q_ref)), "restarts": restarts, "max_iters": max_iters,
+          "success_fraction": float(keep.any(-1).mean()),
+          "mean_solutions": float(keep.sum(-1).mean()),
+          "seconds_incl_compile": time.perf_counter() - t0, "target": 0.99}
+
+
 def mujoco_c(task, q64: np.ndarray, repeats: int = 3) -> dict:
   """Python loop over mj_kinematics (+ mj_comPos + mj_jacSite) on one core; the outputs."""
   m = task.model
@@ -496,7 +514,19 @@ def markdown(result: dict) -> str:
               f"{ds['wall_s']:.1f} s wall (compile included; {ds['chunks']} chunks, "
               f"{ds['attempts']:,} attempts), acceptance {ds['acceptance_rate']:.1%}, "
               f"{ds['samples_per_s']:,.0f} samples/s.", ""]
-  lines += ["## Targets", ""]
+  lines += ["## IK on reachable poses", "",
+            "Object poses of random valid (projected, collision-free) configurations, "
+            "`ik.solve_batch` from random seeds; solved = at least one distinct valid solution "
+            "(limits, side check, collision-free, pose error < 1e-4, constraint < 1e-4). "
+            "Target >= 99%.", "",
+            "| task | poses | restarts | iterations | solved | mean solutions | s (incl. compile) |",
+            "|---|---|---|---|---|---|---|"]
+  for name, t in result["tasks"].items():
+    r = t["ik_reachable"]
+    lines.append(f"| {name} | {r['poses']} | {r['restarts']} | {r['max_iters']} | "
+                 f"{r['success_fraction']:.1%} | {r['mean_solutions']:.1f} | "
+                 f"{r['seconds_incl_compile']:.1f} |")
+  lines += ["", "## Targets", ""]
   for key, tg in result["targets"].items():
     if key == "cpu_fk_jac_vs_mujoco_c":
       lines.append(f"- CPU {tg['target']}: {'met' if tg['met'] else 'NOT met'}; "
@@ -558,11 +588,15 @@ def main():
     log(f"  {name:18s} accuracy: fused xpos {acc['default']['fused_fk_xpos_m']:.2e} m, "
         f"mjx default {acc['default']['mjx_xpos_m']:.2e} m, highest {acc['highest']['mjx_xpos_m']:.2e} m")
     ops = bench_jax_ops(task, batches, ceil, key, log)
+    reach = ik_reachable(task, jax.random.fold_in(key, 11),
+                         IK_REACH_POSES[platform if not args.quick else "quick"])
+    log(f"  {name:18s} ik on {reach['poses']} reachable poses, {reach['restarts']} restarts: "
+        f"{reach['success_fraction']:.1%} solved")
     result["tasks"][name] = {
         "nbody": int(task.model.nbody), "nq": task.n, "tool_sites": len(task.tool_sites),
         "ngeom": int(task.model.ngeom), "self_pairs": task.collision.num_self_pairs,
         "work": {op: work(task, op) for op in ("fk", "fk_jac", "project", "collision", "ik")},
-        "ops": ops, "mujoco_c": c, "accuracy": acc}
+        "ops": ops, "mujoco_c": c, "accuracy": acc, "ik_reachable": reach}
   if args.dataset_time:
     try:
       result["dataset"] = dataset_time(platform, args.dataset_samples, log)

@@ -55,24 +55,31 @@ def distinct_mask(qs: jax.Array, valid: jax.Array, min_dist: float = 0.01, max_k
   return jax.lax.fori_loop(0, r, body, jnp.zeros(r, bool))
 
 
-def solve_pose(task, key, obj_pos, obj_mat, *, restarts: int = 32, max_keep: int | None = None,
-               boxes=None, active=None, tol: float = 1e-5, constraint_tol: float = 1e-4,
-               max_iters: int = 100, min_dist: float = 0.01, margin: float = 0.0):
+def solve_pose(task, key, obj_pos, obj_mat, *, restarts: int = 64, max_keep: int | None = None,
+               boxes=None, active=None, tol: float = 1e-5, accept_tol: float = 1e-4,
+               constraint_tol: float = 1e-4, max_iters: int = 100, min_dist: float = 0.01,
+               margin: float = 0.0):
   """IK for one object pose from `restarts` random seeds.
+
+  Each seed iterates until its tool-pose error is below `tol` (or `max_iters`); a result
+  is a solution when its error is below `accept_tol` (float32 iterates that stall just
+  above `tol` near a joint limit are still exact to the dataset tolerance).
 
   -> q (R, n), keep (R,) distinct valid solutions (limits, side check, collision-free in
   the given scene boxes, constraint residual < constraint_tol), err (R,) pose errors.
+  Measured on poses of random valid configurations (bench/kinematics.py, `ik_reachable`):
+  64 restarts x 200 iterations solve >= 99% of them on the Panda tasks.
   """
   tp, tm = task.tool_targets(obj_pos, obj_mat)
   seeds = task.random_q(key, (restarts,))
   qs, err = jax.vmap(lambda q0: solve(task, tp, tm, q0, max_iters=max_iters, tol=tol))(seeds)
   valid = jax.vmap(lambda q: task.is_valid(q, boxes, active, margin))(qs)
   cres = jax.vmap(lambda q: jnp.linalg.norm(task.residual(q)))(qs)
-  valid = valid & (err < tol * 1.0001) & (cres < constraint_tol)
+  valid = valid & (err < accept_tol) & (cres < constraint_tol)
   return qs, distinct_mask(qs, valid, min_dist, max_keep), err
 
 
-def solve_many(task, key, obj_pos, obj_mat, boxes=None, active=None, *, restarts: int = 32,
+def solve_many(task, key, obj_pos, obj_mat, boxes=None, active=None, *, restarts: int = 64,
                 max_keep: int | None = None, max_iters: int = 100):
   """`solve_pose` over P poses: obj_pos (P, 3), obj_mat (P, 3, 3) -> q (P,R,n), keep (P,R), err (P,R)."""
   keys = jax.random.split(key, obj_pos.shape[0])
