@@ -1,0 +1,104 @@
+"""Scenes: determinism, candidates checked with MuJoCo C in their scene, file round trip, errors."""
+
+import mujoco
+import numpy as np
+import pytest
+
+from jaxconn import scenes, tasks
+
+TASK = "dual_fixed"
+KW = dict(num=2, seed=3, attempts=24, progress=False, batch_scenes=2, max_iters=100)
+
+
+@pytest.fixture(scope="module")
+def generated():
+  return scenes.generate_scenes(TASK, **KW)
+
+
+def test_same_seed_same_scenes(generated):
+  again = scenes.generate_scenes(TASK, **KW)
+  for name, a in generated.arrays().items():
+    np.testing.assert_array_equal(getattr(again, name), a, err_msg=name)
+  assert len(generated) == 2 and np.all(generated.num_candidates() >= scenes.MIN_CANDIDATES)
+
+
+def _tool_frames(model, data, task):
+  return ([data.site_xpos[s].copy() for s in task.tool_sites],
+          [data.site_xmat[s].reshape(3, 3).copy() for s in task.tool_sites])
+
+
+def _rot_angle(r):
+  """Rotation angle of a near-identity rotation from its skew part (robust to round-off)."""
+  w = np.array([r[2, 1] - r[1, 2], r[0, 2] - r[2, 0], r[1, 0] - r[0, 1]]) / 2
+  return np.arcsin(min(np.linalg.norm(w), 1.0))
+
+
+def test_candidates_valid_in_their_scene_with_mujoco(generated):
+  task = tasks.get_task(TASK)
+  (c_pos, c_mat), = task.rel
+  s = generated
+  for i in range(len(s)):
+    model = task.mj_model(obstacles=s.obstacles_for(i), layers=("mount", "scene"))
+    data = mujoco.MjData(model)
+    for cands, pos, mat in ((s.start_candidates(i), s.start_pos[i], s.start_mat[i]),
+                            (s.goal_candidates(i), s.goal_pos[i], s.goal_mat[i])):
+      assert len(cands) >= scenes.MIN_CANDIDATES
+      for q in cands.astype(np.float64):
+        assert np.all(q >= task.lower) and np.all(q <= task.upper)
+        data.qpos[:] = q
+        mujoco.mj_kinematics(model, data)
+        mujoco.mj_collision(model, data)
+        assert data.ncon == 0
+        # The held object is at the scene's pose (float64, MuJoCo's own kinematics).
+        np.testing.assert_allclose(data.site_xpos[task.object_site], pos, atol=2e-4)
+        r_obj = data.site_xmat[task.object_site].reshape(3, 3)
+        assert _rot_angle(r_obj.T @ mat) < 2e-4
+        # Closed chain: tool 2 in tool 1 is the grasp transform; the tray's z stays vertical.
+        (p0, p1), (r0, r1) = _tool_frames(model, data, task)
+        e_t = r0.T @ (p1 - p0) - c_pos
+        e_r = _rot_angle(c_mat.T @ (r0.T @ r1))
+        tray_z = r0 @ task.obj_in_ref[1][:, 2]
+        assert np.sqrt(e_t @ e_t + e_r ** 2 + tray_z[0] ** 2 + tray_z[1] ** 2) < 1e-4
+
+
+def test_start_and_goal_in_their_places(generated):
+  spec = scenes.SCENE_SPECS[TASK]
+  lo, hi = np.array([p.lo for p in spec.places]), np.array([p.hi for p in spec.places])
+  for pos in (generated.start_pos, generated.goal_pos):
+    inside = np.all((pos[:, None] >= lo - 1e-6) & (pos[:, None] <= hi + 1e-6), axis=-1)
+    assert np.all(inside.sum(1) == 1)
+  # Start and goal are on different tables; level trays (*_fixed).
+  assert np.all(np.sign(generated.start_pos[:, 1]) != np.sign(generated.goal_pos[:, 1]))
+  np.testing.assert_allclose(generated.start_mat[:, :, 2], [[0, 0, 1]] * 2, atol=1e-6)
+
+
+def test_save_load_round_trip_and_export(generated, tmp_path):
+  path = generated.save(tmp_path / f"{TASK}.npz")
+  loaded = scenes.load_scenes(TASK, tmp_path)
+  assert loaded.path == str(path) and (loaded.seed, loaded.attempts) == (3, 24)
+  for name, a in generated.arrays().items():
+    np.testing.assert_array_equal(getattr(loaded, name), a, err_msg=name)
+  assert loaded.start_q.dtype == np.float32 and loaded.obstacles.dtype == np.float64
+  xml = loaded.export_xml(1, tmp_path / "scene1.xml")
+  model = mujoco.MjModel.from_xml_path(xml)
+  np.testing.assert_allclose(model.geom_pos[model.geom("obstacle2").id], loaded.obstacles[1, 2, 0], atol=1e-5)  # MJCF: 6 digits
+  boxes, active = loaded.boxes_for(1)
+  np.testing.assert_allclose(boxes[-3:], loaded.obstacles[1])
+  assert active[-3:].all()
+
+
+def test_missing_corrupt_and_wrong_files(generated, tmp_path):
+  with pytest.raises(FileNotFoundError, match=r"python -m jaxconn.scenes --task dual_fixed"):
+    scenes.load_scenes(TASK, tmp_path)
+  bad = tmp_path / f"{TASK}.npz"
+  bad.write_bytes(b"not a zip file")
+  with pytest.raises(ValueError, match=rf"{bad}.*corrupt.*python -m jaxconn.scenes --task {TASK}"):
+    scenes.load_scenes(TASK, bad)
+  generated.save(bad)
+  with pytest.raises(ValueError, match="holds task 'dual_fixed', not 'dual'"):
+    scenes.load_scenes("dual", bad)
+  d = dict(np.load(bad))
+  d["goal_q"] = d["goal_q"][..., :7]
+  np.savez(bad, **d)
+  with pytest.raises(ValueError, match=r"goal_q has shape .*expected .*regenerate"):
+    scenes.load_scenes(TASK, bad)
