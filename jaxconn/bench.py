@@ -238,9 +238,12 @@ def _config_estimate(spec: str) -> str:
     doc = ast.get_docstring(ast.parse(src)) or ""
   except (OSError, ValueError, SyntaxError):
     return "unknown"
-  want = "Quick:" if spec.endswith(":quick") else "Full:"
-  paras = [" ".join(p.split()) for p in doc.split("\n\n")]
-  return next((p for p in paras if want in p), "unknown")
+  want, other = ("Quick:", "Full:") if spec.endswith(":quick") else ("Full:", "Quick:")
+  text = " ".join(doc.split())
+  if want not in text:
+    return "unknown"
+  part = text[text.index(want):]
+  return part[:part.index(other)].strip() if other in part else part
 
 
 def ensure_model(task_name: str, checkpoint: str, train_arg: str | None,
