@@ -146,9 +146,9 @@ SCENE_SPECS = {
         obstacles=(BoxRange("world", (0.30, -0.35, 0.25), (0.48, 0.35, 1.00), (0.02, 0.02, 0.03), (0.05, 0.08, 0.10)),
                    BoxRange("start", (0.00, -0.20, -0.04), (0.20, 0.20, 0.04), (0.02, 0.02, 0.03), (0.05, 0.05, 0.06)),
                    BoxRange("goal", (0.00, -0.20, -0.04), (0.20, 0.20, 0.04), (0.02, 0.02, 0.03), (0.05, 0.05, 0.06))),
-        base_mat=_CUP_FORWARD),
+        base_mat=_CUP_FORWARD, max_iters=150),
     "dual": _dual(0.2),
-    "dual_fixed": _dual(0.0, max_iters=150),  # generated first, before the others moved to 100
+    "dual_fixed": _dual(0.0, max_iters=150),  # 150 as in the packaged file (the others: 100, cheaper)
     "triple": SceneSpec(
         places=(PoseRange((0.58, 0.0, 1.28), (0.64, 0.12, 1.34), (-0.3, 0.0), 0.1),
                 PoseRange((0.64, 0.0, 1.28), (0.72, 0.12, 1.34), (0.0, 0.5), 0.1)),
