@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The GPU benchmark suite in one call (device machine: Python 3.12, CUDA jax, no network).
 #
-#   bash bench/gpu_suite.sh [STAGES]      STAGES: comma list of kin,kin_all,train,query,plan
+#   bash bench/gpu_suite.sh [STAGES]   STAGES: comma list of kin,train,query,kin_all,paper,models,plan
 #
 # Installs the wheels carried in .whl/ (mujoco, mujoco-mjx, umap-learn, ...; see README),
 # runs the benchmarks, and copies results/*gpu* and the logs to $OUT (or results/).
@@ -32,6 +32,22 @@ run() {  # run NAME TIMEOUT CMD...
 [[ ",$STAGES," == *",kin_all,"* ]] && run kinematics_all "${KIN_ALL_S:-200}" \
   python3 bench/kinematics.py --quick --tag _others \
   --tasks fixed_orientation,dual,tocabi_dual,tocabi_dual_fixed,triple
+if [[ ",$STAGES," == *",paper,"* ]]; then  # the full paper config of dual_fixed, end to end
+  run train_paper_dual_fixed "${PAPER_S:-420}" python3 -m jaxconn.train --config dual_fixed.py \
+    --workdir /tmp/runs/dual_fixed_paper --config.data.chunk_size=65536
+  mkdir -p "$OUTDIR/models/dual_fixed_paper"
+  cp /tmp/runs/dual_fixed_paper/{model.bundle,summary.json,config.json,loss.png,features.png} \
+    "$OUTDIR/models/dual_fixed_paper/" 2>/dev/null
+fi
+if [[ ",$STAGES," == *",models,"* ]]; then  # reduced models for the planning benchmark
+  for t in ${MODEL_TASKS:-fixed_orientation dual dual_fixed triple tocabi_dual tocabi_dual_fixed}; do
+    run "model_$t" "${MODEL_S:-150}" python3 -m jaxconn.train --config "$t.py" \
+      --workdir "/tmp/runs/$t" --config.data.chunk_size=65536 \
+      --config.data.num_samples="${MODEL_N:-20000}" --config.train.epochs="${MODEL_EPOCHS:-1000}"
+    mkdir -p "$OUTDIR/models/$t"
+    cp /tmp/runs/$t/{model.bundle,summary.json,config.json,loss.png} "$OUTDIR/models/$t/" 2>/dev/null
+  done
+fi
 [[ ",$STAGES," == *",plan,"* ]] && run plan 420 \
   python3 -m jaxconn.bench --out results/gpu --time-limit 100 ${PLAN_ARGS:-}
 cp -r results/*gpu* "$OUTDIR/" 2>/dev/null || true

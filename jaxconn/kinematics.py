@@ -182,7 +182,8 @@ def site_jacobian(chain: Chain, q: jax.Array, site_id: int) -> tuple[jax.Array, 
 
 def mjx_fk(mjx_model, q: jax.Array):
   """Reference path: `mjx.kinematics` for one configuration -> xpos (nbody,3), xmat (nbody,3,3)."""
-  from mujoco import mjx
+  from jaxconn._mjx import import_mjx
+  mjx = import_mjx()
   data = mjx.make_data(mjx_model).replace(qpos=q)
   data = mjx.kinematics(mjx_model, data)
   return data.xpos, data.xmat

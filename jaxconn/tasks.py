@@ -190,7 +190,8 @@ class Task:
     spec, info = _build_spec(d)
     self.spec = spec
     self.model: mujoco.MjModel = spec.compile()
-    from mujoco import mjx
+    from jaxconn._mjx import import_mjx
+    mjx = import_mjx()
     self.mjx_model = mjx.put_model(self.model)
     self.chain = kin.Chain.from_model(self.mjx_model)
     m = self.model
