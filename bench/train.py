@@ -28,7 +28,7 @@ import numpy as np
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from jaxconn import config_utils, train  # pylint: disable=g-import-not-at-top
+from jaxconn import config_utils, sharding, train  # pylint: disable=g-import-not-at-top
 from jaxconn.nn import losses, models  # pylint: disable=g-import-not-at-top
 
 H100_TARGET_S = 300.0
@@ -100,11 +100,12 @@ def bench(config, steps: int, num_samples: int | None) -> dict:
   tx_state = train.optax.adam(tc.lr).init(variables["params"])
   state = train.TrainState(params=variables["params"], opt_state=tx_state,
                            norm=variables["norm"])
-  data = jax.device_put({"q": q, "nullspace": ns, "labels": y})
+  state = sharding.replicate(state)
+  data = sharding.replicate({"q": q, "nullspace": ns, "labels": y})
   steps_per_epoch = num // tc.batch_size
 
   t0 = time.perf_counter()
-  perm = jax.device_put(train.epoch_permutation(0, 0, num))
+  perm = sharding.replicate(train.epoch_permutation(0, 0, num))
   state, m = step_fn(state, data, perm, 0, 0)
   jax.block_until_ready(m)
   compile_s = time.perf_counter() - t0
@@ -113,7 +114,7 @@ def bench(config, steps: int, num_samples: int | None) -> dict:
   for i in range(steps):
     epoch, step = divmod(i, steps_per_epoch)
     if step == 0:
-      perm = jax.device_put(train.epoch_permutation(0, epoch, num))
+      perm = sharding.replicate(train.epoch_permutation(0, epoch, num))
     state, m = step_fn(state, data, perm, epoch, step)
   jax.block_until_ready((state, m))
   seconds = time.perf_counter() - t0

@@ -32,6 +32,7 @@ import jax.numpy as jnp
 import numpy as np
 
 from jaxconn import ik as ik_lib
+from jaxconn import sharding
 from jaxconn import tasks as tasks_lib
 
 DEFAULTS = dict(num_samples=50_000, mode="ik", tol=1e-4, chunk_size=2048, restarts=4, max_iters=150, seed=None)
@@ -71,28 +72,42 @@ def atomic_write_text(path: pathlib.Path, text: str) -> None:
   os.replace(tmp, path)
 
 
-def _chunk_fn(task, mode: str, chunk: int, restarts: int, tol: float, max_iters: int):
-  """Jitted: key -> q (C, n), keep (C,), nullspace (C, n, n-m)."""
+def _chunk_fn(task, mode: str, chunk: int, restarts: int, tol: float, max_iters: int, *,
+              mesh=None):
+  """Jitted: key -> q (C, n), keep (C,), nullspace (C, n, n-m).
 
-  def ik_chunk(key):
-    k1, k2 = jax.random.split(key)
-    poses = chunk // restarts
-    pos, mat = task.sample_object_poses(k1, poses)
-    q, keep, _ = ik_lib.solve_many(task, k2, pos, mat, restarts=restarts, max_iters=max_iters)
-    return q.reshape(-1, task.n), keep.reshape(-1)
+  The chunk's poses (``ik``) or start configurations (``project``) are drawn
+  from the key on every device, then sharded over ``mesh`` (None: all visible
+  devices, see ``jaxconn.sharding``): each device solves, checks and takes the
+  null spaces of its slice. Samples are independent, so the chunk is bitwise
+  the single-device chunk.
+  """
+  mesh = sharding.batch_mesh() if mesh is None else mesh
 
-  def project_chunk(key):
-    q0 = task.random_q(key, (chunk,))
-    q, ok, _ = jax.vmap(lambda x: task.project(x, tol=tol, max_iters=max_iters))(q0)
-    return q, ok
-
-  def fn(key):
-    q, keep = (ik_chunk if mode == "ik" else project_chunk)(key)
+  def check(q, keep):  # q (R, n), keep (R,) -> q, keep & valid, nullspace
     f = jax.vmap(task.residual)(q)
     valid = jax.vmap(task.is_valid)(q)
     keep = keep & valid & (jnp.linalg.norm(f, axis=-1) < tol)
-    ns = jax.vmap(task.nullspace)(q)
-    return q, keep, ns
+    return q, keep, jax.vmap(task.nullspace)(q)
+
+  def ik_pose(k, pos, mat):
+    q, keep, _ = ik_lib.solve_pose(task, k, pos, mat, restarts=restarts, max_iters=max_iters)
+    return check(q, keep)
+
+  def project_q(q0):
+    q, ok, _ = task.project(q0, tol=tol, max_iters=max_iters)
+    q, keep, ns = check(q[None], ok[None])
+    return q[0], keep[0], ns[0]
+
+  def fn(key):
+    if mode == "ik":
+      k1, k2 = jax.random.split(key)
+      poses = chunk // restarts
+      pos, mat = task.sample_object_poses(k1, poses)
+      keys = jax.random.split(k2, poses)  # ik.solve_many's per-pose keys
+      q, keep, ns = sharding.batch_map(ik_pose, mesh)(keys, pos, mat)
+      return q.reshape(-1, task.n), keep.reshape(-1), ns.reshape(-1, *ns.shape[2:])
+    return sharding.batch_map(project_q, mesh)(task.random_q(key, (chunk,)))
 
   return jax.jit(fn)
 
@@ -102,8 +117,12 @@ def dataset_stem(task: str, cfg: Mapping, seed: int) -> str:
 
 
 def generate(task_name: str, data_cfg: Mapping | None, out_dir: str | os.PathLike, *, seed: int = 0,
-             progress: bool = True) -> pathlib.Path:
-  """Generates (or resumes) the dataset; returns the path of the final ``.npz``."""
+             progress: bool = True, mesh=None) -> pathlib.Path:
+  """Generates (or resumes) the dataset; returns the path of the final ``.npz``.
+
+  Each chunk is sharded over ``mesh`` (None: all visible devices); the file
+  does not depend on the device count.
+  """
   cfg = _cfg(data_cfg)
   seed = int(cfg["seed"]) if cfg["seed"] is not None else int(seed)
   task = tasks_lib.get_task(task_name)
@@ -116,7 +135,8 @@ def generate(task_name: str, data_cfg: Mapping | None, out_dir: str | os.PathLik
   chunk_dir.mkdir(parents=True, exist_ok=True)
   n_target = int(cfg["num_samples"])
   chunk = int(cfg["chunk_size"])
-  fn = _chunk_fn(task, cfg["mode"], chunk, int(cfg["restarts"]), float(cfg["tol"]), int(cfg["max_iters"]))
+  fn = _chunk_fn(task, cfg["mode"], chunk, int(cfg["restarts"]), float(cfg["tol"]), int(cfg["max_iters"]),
+                 mesh=mesh)
   base = jax.random.PRNGKey(seed)
   qs, nss, have, attempts, i = [], [], 0, 0, 0
   t0 = time.time()
@@ -135,9 +155,8 @@ def generate(task_name: str, data_cfg: Mapping | None, out_dir: str | os.PathLik
       except Exception:  # a torn file cannot exist (atomic writes), but be safe
         path.unlink()
     if loaded is None:
-      q, keep, ns = fn(jax.random.fold_in(base, i))
-      keep = np.asarray(keep)
-      loaded = (np.asarray(q)[keep].astype(np.float32), np.asarray(ns)[keep].astype(np.float32),
+      q, keep, ns = sharding.to_host(fn(jax.random.fold_in(base, i)))
+      loaded = (q[keep].astype(np.float32), ns[keep].astype(np.float32),
                 int(keep.size))
       atomic_save_npz(path, q=loaded[0], nullspace=loaded[1], attempts=loaded[2])
     qs.append(loaded[0])
@@ -218,6 +237,7 @@ def main(argv=None) -> None:
   p.add_argument("--workdir", default=None, help="where to write (default runs/<task>; data goes to WORKDIR/data)")
   p.add_argument("--no-progress", action="store_true")
   a = p.parse_args(argv)
+  sharding.maybe_initialize_distributed()
   config = config_utils.load_config(a.config)
   workdir = a.workdir or os.path.join("runs", config.task)
   path = ensure_dataset(config.task, config.data, workdir, progress=not a.no_progress, seed=int(config.seed))

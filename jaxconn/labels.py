@@ -60,6 +60,8 @@ import ml_collections
 import numpy as np
 import scipy.sparse
 
+from jaxconn import sharding
+
 __all__ = [
     "LabelSet",
     "compute_labels",
@@ -243,8 +245,9 @@ def _knn_block(xq: jax.Array, start: jax.Array, xdb: jax.Array,
   return jnp.take_along_axis(cand, order, axis=1).astype(jnp.int32), dist
 
 
-def knn_graph(x: np.ndarray, k: int, *,
-              block_rows: int | None = None) -> tuple[np.ndarray, np.ndarray]:
+def knn_graph(x: np.ndarray, k: int, *, block_rows: int | None = None,
+              mesh: jax.sharding.Mesh | None = None
+              ) -> tuple[np.ndarray, np.ndarray]:
   """Exact Euclidean k-NN graph, self first: (N, D) -> (N, k) int32, (N, k) f32.
 
   Rows are processed in blocks of ``block_rows`` (default: about 2**26
@@ -257,7 +260,11 @@ def knn_graph(x: np.ndarray, k: int, *,
   Args:
     x: (N, D) points.
     k: neighbours per point, including the point itself; k <= N.
-    block_rows: rows per block; None picks it from N.
+    block_rows: rows per block; None picks it from N. Rounded up to a
+      multiple of the device count.
+    mesh: devices that share each block's rows (the points are replicated on
+      all of them); None: all visible devices (``jaxconn.sharding``). The
+      graph does not depend on it.
 
   Returns:
     idx: (N, k) int32 neighbour indices, C-contiguous, sorted by distance.
@@ -269,9 +276,10 @@ def knn_graph(x: np.ndarray, k: int, *,
     raise ValueError(f"k must be in [1, N={n}], got {k}")
   if block_rows is None:
     block_rows = int(np.clip(_KNN_BLOCK_ELEMS // max(n, 1), 8, 4096))
-  block_rows = min(block_rows, n)
+  mesh = sharding.batch_mesh() if mesh is None else mesh
+  block_rows = -(-min(block_rows, n) // mesh.size) * mesh.size
   x = x - x.mean(axis=0, dtype=np.float64).astype(np.float32)
-  xdb = jnp.asarray(x)
+  xdb = sharding.replicate(x, mesh)
   sq_db = jnp.sum(xdb * xdb, axis=1)
   n_cand = min(n, k + _KNN_EXTRA)
   idx = np.empty((n, k), np.int32)
@@ -282,11 +290,12 @@ def knn_graph(x: np.ndarray, k: int, *,
 
   def run(b: int) -> None:
     s = b * block_rows
-    i, d = _knn_block(jnp.asarray(xpad[s:s + block_rows]), jnp.int32(s), xdb,
-                      sq_db, k=k, n_cand=n_cand)
+    xq, _ = sharding.shard_batch(xpad[s:s + block_rows], mesh)
+    i, d = sharding.to_host(_knn_block(xq, jnp.int32(s), xdb, sq_db, k=k,
+                                       n_cand=n_cand))
     e = min(n, s + block_rows)
-    idx[s:e] = np.asarray(i)[:e - s]
-    dist[s:e] = np.asarray(d)[:e - s]
+    idx[s:e] = i[:e - s]
+    dist[s:e] = d[:e - s]
 
   # Two blocks in flight: XLA:CPU's top_k runs on one core (1.6x measured on
   # 2 cores); harmless on a GPU.

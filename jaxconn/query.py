@@ -33,6 +33,7 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
+from jaxconn import sharding
 from jaxconn.nn.models import ConnectivityModel
 
 __all__ = ["BUNDLE_NAME", "BundleError", "FeatureModel", "read_bundle",
@@ -45,6 +46,8 @@ _MODEL_KEYS = ("hidden", "feature_dim", "proj_hidden", "proj_dim")
 _HEADER_KEYS = ("format", "version", "task", "n", "model", "payload_bytes",
                 "payload_sha256")
 _METRICS = ("feature", "joint")
+# embed shards batches of at least this many configurations over the devices.
+_SHARD_MIN_ROWS = 8192
 
 
 class BundleError(RuntimeError):
@@ -201,6 +204,7 @@ class FeatureModel:
     self._embed = jax.jit(functools.partial(
         self.module.apply, method=ConnectivityModel.embed))
     self._select = jax.jit(self._select_impl, static_argnames="metric")
+    self._replicated = {}  # mesh -> variables replicated on it (embed)
 
   @classmethod
   def load(cls, path: str | os.PathLike) -> "FeatureModel":
@@ -212,10 +216,25 @@ class FeatureModel:
     return (f"FeatureModel(task={self.task!r}, n={self.n}, "
             f"feature_dim={self.feature_dim})")
 
-  def embed(self, q: Any) -> jax.Array:
-    """q (..., n) -> phi(q) (..., d)."""
+  def embed(self, q: Any, *, mesh: jax.sharding.Mesh | None = None
+            ) -> jax.Array:
+    """q (..., n) -> phi(q) (..., d).
+
+    Batches of at least ``_SHARD_MIN_ROWS`` configurations are sharded over
+    ``mesh`` (None: all visible devices; ``jaxconn.sharding``), the weights
+    replicated; smaller ones run on the default device, where a transfer to
+    every device would cost more than it saves.
+    """
     q = _as_host(q, "q", self.n)
-    flat = self._embed(self.variables, q.reshape(-1, self.n))
+    flat = q.reshape(-1, self.n)
+    if len(flat) < _SHARD_MIN_ROWS:
+      flat = self._embed(self.variables, flat)
+    else:
+      mesh = sharding.batch_mesh() if mesh is None else mesh
+      if mesh not in self._replicated:
+        self._replicated[mesh] = sharding.replicate(self.variables, mesh)
+      flat, pad = sharding.shard_batch(flat, mesh)
+      flat = sharding.unpad(self._embed(self._replicated[mesh], flat), pad)
     return flat.reshape(*q.shape[:-1], self.feature_dim)
 
   def distance(self, qa: Any, qb: Any) -> jax.Array:

@@ -46,7 +46,7 @@ import orbax.checkpoint as ocp
 from absl import app, flags, logging
 from tqdm.auto import tqdm
 
-from jaxconn import config_utils, query
+from jaxconn import config_utils, query, sharding
 from jaxconn.nn import augment, losses, models
 
 __all__ = ["TrainState", "make_train_step", "train_and_evaluate"]
@@ -76,6 +76,7 @@ def make_train_step(
     weights: np.ndarray,
     seed: int,
     project: augment.ProjectFn | None = None,
+    mesh: jax.sharding.Mesh | None = None,
 ) -> Callable[..., tuple[TrainState, dict[str, jax.Array]]]:
   """-> jitted step(state, data, perm (N,), epoch, step) -> (state, metrics).
 
@@ -83,12 +84,31 @@ def make_train_step(
   device; the step gathers batch ``step`` of permutation ``perm``, augments
   it with key fold_in(fold_in(key(seed), epoch), step) and takes one Adam
   step. ``state`` is donated.
+
+  Data-parallel over ``mesh`` (None: all visible devices; see
+  ``jaxconn.sharding``): pass ``state``, ``data`` and ``perm`` replicated
+  (``sharding.replicate``); the step shards the batch's indices over 'batch',
+  so each device gathers, augments and encodes its slice of the batch. The
+  loss is still the GLOBAL batch's: under jit GSPMD all-gathers the features
+  for the InfoNCE similarity matrices (every anchor is contrasted with all
+  ``batch_size`` positives, not just its device's) and all-reduces the
+  gradients, and the new state comes out replicated. Results equal the
+  single-device step's up to float rounding. ``batch_size`` must be a
+  multiple of the mesh size.
   """
   base_key = jax.random.key(seed)
   weights = jnp.asarray(weights, jnp.float32)
+  mesh = sharding.batch_mesh() if mesh is None else mesh
+  if batch_size % mesh.size:
+    raise ValueError(
+        f"batch_size {batch_size} is not a multiple of the {mesh.size} devices "
+        "of the mesh; change config.train.batch_size or use fewer devices "
+        "(e.g. sharding.batch_mesh(jax.devices()[:k]))")
+  replicated = jax.sharding.NamedSharding(mesh, jax.sharding.PartitionSpec())
 
   def train_step(state: TrainState, data, perm, epoch, step):
     idx = jax.lax.dynamic_slice_in_dim(perm, step * batch_size, batch_size)
+    idx = sharding.constrain_batch(idx, mesh)
     q = data["q"][idx]
     key = jax.random.fold_in(jax.random.fold_in(base_key, epoch), step)
     q_aug = augment.null_space_augment(key, q, data["nullspace"][idx], sigma,
@@ -107,17 +127,27 @@ def make_train_step(
                           opt_state=opt_state)
     return state, {"loss": loss, "per_scale": per_scale}
 
-  return jax.jit(train_step, donate_argnums=0)
+  return jax.jit(train_step, donate_argnums=0, out_shardings=replicated)
 
 
 @functools.lru_cache(maxsize=8)
 def _cached_train_step(model, lr, batch_size, tau, sigma, weights, seed,
-                       project):
+                       project, mesh=None):
   """make_train_step with Adam(lr), memoised so that repeated runs in one
   process (tests, sweeps, notebooks) reuse the compiled step."""
   return make_train_step(model, optax.adam(lr), batch_size=batch_size, tau=tau,
                          sigma=sigma, weights=np.asarray(weights), seed=seed,
-                         project=project)
+                         project=project, mesh=mesh)
+
+
+def _train_mesh(batch_size: int) -> jax.sharding.Mesh:
+  """The most visible devices whose count divides batch_size (all, usually)."""
+  devices = jax.devices()
+  k = max(d for d in range(1, len(devices) + 1) if batch_size % d == 0)
+  if k < len(devices):
+    logging.warning("batch size %d does not split over %d devices; training "
+                    "on %d of them", batch_size, len(devices), k)
+  return sharding.batch_mesh(devices[:k])
 
 
 def epoch_permutation(seed: int, epoch: int, n: int) -> np.ndarray:
@@ -370,17 +400,20 @@ def train_and_evaluate(
   rows = _read_metrics(metrics_path, start_epoch)
   _write_jsonl(metrics_path, rows)
 
+  mesh = _train_mesh(batch_size)
   step_fn = _cached_train_step(model, tc.lr, batch_size, tc.tau, tc.sigma,
                                tuple(weights.tolist()), config.seed,
-                               _project_fn(config, project))
-  data = jax.device_put({"q": q, "nullspace": nullspace, "labels": y})
+                               _project_fn(config, project), mesh)
+  state = sharding.replicate(state, mesh)
+  data = sharding.replicate({"q": q, "nullspace": nullspace, "labels": y},
+                            mesh)
 
   t0 = time.perf_counter()
   bar = tqdm(range(start_epoch, tc.epochs), initial=start_epoch,
              total=tc.epochs, desc=f"train {config.task}", disable=not progress,
              dynamic_ncols=True)
   for epoch in bar:
-    perm = jax.device_put(epoch_permutation(config.seed, epoch, num))
+    perm = sharding.replicate(epoch_permutation(config.seed, epoch, num), mesh)
     epoch_metrics = []
     for step in range(steps_per_epoch):
       state, m = step_fn(state, data, perm, epoch, step)
@@ -501,6 +534,7 @@ def _default_workdir(spec: str) -> str:
 def main(argv):
   if len(argv) > 1:
     raise app.UsageError(f"unexpected arguments {argv[1:]}")
+  sharding.maybe_initialize_distributed()
   if not flags.FLAGS["verbosity"].present:  # Orbax logs every step at INFO
     logging.set_verbosity(logging.WARNING)
   if _CONFIG.value is None:

@@ -69,6 +69,7 @@ import jax.numpy as jnp
 import numpy as np
 from flax import struct
 
+from jaxconn import sharding
 from jaxconn.planning import path as path_lib
 from jaxconn.planning import tree as tree_lib
 
@@ -531,7 +532,7 @@ def _densify_edges(static, qa: np.ndarray, qb: np.ndarray, owner: np.ndarray,
     sl = slice(lo, lo + _DENSIFY_CHUNK)
     pad = lambda x: np.concatenate(  # one compiled shape: repeat the first edge
         [x[sl], np.repeat(x[:1], _DENSIFY_CHUNK - len(x[sl]), 0)])
-    out.append(jax.device_get(_densify(*static, pad(qa), pad(qb), pad(owner),
+    out.append(sharding.to_host(_densify(*static, pad(qa), pad(qb), pad(owner),
                                        params, lower, upper)))
   return tuple(np.concatenate([c[i] for c in out])[:len(owner)]
                for i in range(3))
@@ -540,7 +541,7 @@ def _densify_edges(static, qa: np.ndarray, qb: np.ndarray, owner: np.ndarray,
 def _postprocess(static, state, params, lower, upper, status
                  ) -> tuple[list[np.ndarray], np.ndarray]:
   """-> densified paths (B ragged (L_b, n)) and status with REJECTED applied."""
-  node_paths, counts = jax.device_get(
+  node_paths, counts = sharding.to_host(
       _paths(*static, state, params, lower, upper))
   paths = [np.zeros((0, node_paths.shape[-1]), node_paths.dtype)
            for _ in range(len(counts))]
@@ -571,7 +572,8 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
          key: jax.Array, *, time_limit: float = 100.0,
          max_iters: int | np.ndarray | None = None, params_axes: Any = 0,
          target_chunk_s: float = 0.05,
-         progress: Callable[[Progress], None] | None = None) -> PlanResult:
+         progress: Callable[[Progress], None] | None = None,
+         mesh: jax.sharding.Mesh | None = None) -> PlanResult:
   """starts (B, n), goals (B, n), params (B, ...), lower (n,), upper (n,), key -> PlanResult.
 
   Args:
@@ -589,6 +591,10 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
       checked between chunks; a chunk is sized to ``target_chunk_s``.
     max_iters: per-problem iteration budget (int or (B,)); None: unlimited.
     progress: called with a ``Progress`` after every chunk.
+    mesh: the B problems are sharded over its devices (None: all visible
+      devices; ``jaxconn.sharding``), B padded to a multiple of their count
+      with copies of the last problem (same key: they finish when it does;
+      dropped from the result). Per-problem results do not depend on it.
 
   Returns:
     A ``PlanResult``: per problem success, status, time, iterations, tree
@@ -606,6 +612,14 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
   budget = np.iinfo(np.int32).max if max_iters is None else max_iters
   budget = jnp.broadcast_to(jnp.asarray(budget, jnp.int32), (num,))
   static = (fns, cfg, params_axes)
+  mesh = sharding.batch_mesh() if mesh is None else mesh
+  (starts, goals, keys, budget), pad = sharding.shard_batch(
+      (starts, goals, keys, budget), mesh)
+  params = jax.tree.map(
+      lambda ax, sub: sharding.replicate(sub, mesh) if ax is None else
+      sharding.shard_batch(sub, mesh)[0],
+      params_axes, params, is_leaf=lambda x: x is None)
+  lower, upper = sharding.replicate((lower, upper), mesh)
 
   state = _init_batch(*static, starts, goals, keys, params, lower, upper)
   # Compile every program before the clock starts.
@@ -613,8 +627,8 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
   one = np.asarray(starts[:1])
   _densify_edges(static, one, one, np.zeros(1, np.int32), params, lower, upper)
   state = _advance(*static, state, params, lower, upper, budget, 0)
-  status = np.asarray(state.status)
-  time_s = np.full(num, np.nan)
+  status = sharding.to_host(state.status)
+  time_s = np.full(num + pad, np.nan)
   ticks, sec_per_tick = cfg.steps_per_chunk, None
   start_time = time.perf_counter()
   elapsed = 0.0
@@ -624,24 +638,26 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
       ticks = int(np.clip(min(target_chunk_s, left) / sec_per_tick, 1, 1 << 16))
     chunk_start = time.perf_counter()
     state = _advance(*static, state, params, lower, upper, budget, ticks)
-    status, iterations = jax.device_get((state.status, state.iteration))
+    status, iterations = sharding.to_host((state.status, state.iteration))
     now = time.perf_counter()
     sec_per_tick = (now - chunk_start) / ticks
     elapsed = now - start_time
     time_s[(status == Status.SOLVED) & np.isnan(time_s)] = elapsed
     if progress is not None:
-      progress(Progress(elapsed, status, iterations))
+      progress(Progress(elapsed, status[:num], iterations[:num]))
 
   post_start = time.perf_counter()
   paths, status = _postprocess(static, state, params, lower, upper,
                                np.asarray(status))
+  status, paths, time_s = status[:num], paths[:num], time_s[:num]
+  iterations, steps, tree_sizes = sharding.unpad(sharding.to_host(
+      (state.iteration, state.total_steps, state.trees.size)), pad)
   success = status == Status.SOLVED
   lengths = np.array([np.linalg.norm(np.diff(p.astype(np.float64), axis=0),
                                      axis=-1).sum() if s else np.nan
                       for p, s in zip(paths, success)])
   return PlanResult(
       success=success, status=status, time_s=np.where(success, time_s, np.nan),
-      iterations=np.asarray(state.iteration), steps=np.asarray(state.total_steps),
-      tree_sizes=np.asarray(state.trees.size),
+      iterations=iterations, steps=steps, tree_sizes=tree_sizes,
       paths=paths, path_length=lengths, elapsed_s=elapsed,
       postprocess_s=time.perf_counter() - post_start)
