@@ -153,7 +153,7 @@ def _dls_flops(m: int, n: int) -> int:
 
 def _collision_flops(task, num_scene: int) -> int:
   cm = task.collision
-  golden = (tasks_lib.col.GOLDEN_ITERS + 3) * 2 * 30   # 2 box SDFs of ~30 flops per step
+  golden = (tasks_lib.col.GOLDEN_ITERS + 4) * 30   # one box SDF of ~30 flops per step
   cc = len(cm.cc_pairs) * 80
   cb = len(cm.cb_pairs) * (golden + 40)
   scene = int(np.sum(cm.cap_static)) * num_scene * golden

@@ -9,10 +9,13 @@ data, never a recompilation.
 Distances (positive = separated, negative = penetration):
 - capsule / capsule: exact segment-segment distance minus the radii;
 - capsule / box: the box's signed distance field is convex, so its minimum along the capsule
-  axis is found by golden-section search (`GOLDEN_ITERS` steps, error < 1e-5 of the segment
-  length) minus the radius: the exact distance when separated, exact sign, and when
-  penetrating a depth that differs from MuJoCo's contact depth (ours: radius plus the deepest
-  axis point's distance to the box surface);
+  axis is bracketed by golden-section search (`GOLDEN_ITERS` steps, one SDF evaluation each;
+  the bracket shrinks to 0.618^18 = 1.7e-4 of the segment) and returned as a lower bound: the
+  SDF is 1-Lipschitz, so the best value found minus half the bracket's length in metres is
+  never above the true minimum (at most ~0.03 mm below it for a 0.3 m link). Minus the radius
+  this is the distance when separated, conservative near contact, and when penetrating a
+  depth that differs from MuJoCo's contact depth (ours: radius plus the deepest axis point's
+  distance to the box surface);
 - box / box: minimum over the 24 edges of either box of the edge-to-other-box distance. For
   separated boxes this is the exact distance (a closest pair always has a point on an edge);
   for intersecting boxes it is negative (some edge pierces the other box) but its magnitude is
@@ -30,7 +33,7 @@ import numpy as np
 
 from jaxconn.kinematics import matvec3
 
-GOLDEN_ITERS = 24
+GOLDEN_ITERS = 18
 _INVPHI = (np.sqrt(5.0) - 1.0) / 2.0
 _BOX_EDGES = np.array([  # 12 edges of the unit cube [-1, 1]^3 as (start, end) corner signs
     [[-1, -1, -1], [1, -1, -1]], [[-1, 1, -1], [1, 1, -1]], [[-1, -1, 1], [1, -1, 1]],
@@ -68,18 +71,30 @@ def box_sdf(p: jax.Array, half: jax.Array) -> jax.Array:
 
 
 def segment_box(p0, p1, half) -> jax.Array:
-  """Min over the segment [p0, p1] (box frame) of the box SDF (golden-section search)."""
-  f = lambda t: box_sdf(p0 + t * (p1 - p0), half)  # noqa: E731
+  """Lower bound (tight to ~1e-4 of the segment length) of min over [p0, p1] of the box SDF.
 
-  def body(_, ab):
-    a, b = ab
-    c = b - _INVPHI * (b - a)
-    d = a + _INVPHI * (b - a)
-    left = f(c) < f(d)
-    return jnp.where(left, a, c), jnp.where(left, d, b)
+  p0, p1 in the box frame. Golden-section search keeps a bracket [a, b] of the minimiser and
+  two interior points with their values, so each step costs one SDF evaluation.
+  """
+  seg = p1 - p0
+  f = lambda t: box_sdf(p0 + t * seg, half)  # noqa: E731
+  zero, one = jnp.zeros((), p0.dtype), jnp.ones((), p0.dtype)
+  c, d = one - _INVPHI, zero + _INVPHI
+  state = (zero, one, c, d, f(c), f(d))
 
-  a, b = jax.lax.fori_loop(0, GOLDEN_ITERS, body, (jnp.zeros((), p0.dtype), jnp.ones((), p0.dtype)))
-  return jnp.minimum(jnp.minimum(f(0.5 * (a + b)), f(jnp.zeros((), p0.dtype))), f(jnp.ones((), p0.dtype)))
+  def body(_, st):
+    a, b, c, d, fc, fd = st
+    left = fc < fd                      # minimiser in [a, d]: drop (d, b]
+    a, b = jnp.where(left, a, c), jnp.where(left, d, b)
+    x = jnp.where(left, b - _INVPHI * (b - a), a + _INVPHI * (b - a))
+    fx = f(x)
+    c, d = jnp.where(left, x, d), jnp.where(left, c, x)
+    fc, fd = jnp.where(left, fx, fd), jnp.where(left, fc, fx)
+    return a, b, c, d, fc, fd
+
+  a, b, _, _, fc, fd = jax.lax.fori_loop(0, GOLDEN_ITERS, body, state, unroll=True)
+  best = jnp.minimum(jnp.minimum(fc, fd), jnp.minimum(f(zero), f(one)))
+  return best - 0.5 * (b - a) * _safe_norm(seg)
 
 
 def capsule_segment(pos, mat, half_len):

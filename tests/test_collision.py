@@ -28,7 +28,9 @@ def test_box_sdf_hand_computed():
   assert float(col.box_sdf(jnp.array([0.0, 0.0, 0.0]), h)) == pytest.approx(-1.0)
   assert float(col.box_sdf(jnp.array([2.0, 0.0, 0.0]), h)) == pytest.approx(1.0)
   assert float(col.box_sdf(jnp.array([4.0, 6.0, 3.0]), h)) == pytest.approx(5.0)
-  assert float(col.segment_box(jnp.array([-5.0, 3.0, 0.0]), jnp.array([5.0, 3.0, 0.0]), h)) == pytest.approx(1.0, abs=1e-5)
+  # A lower bound, below the true 1.0 by at most half the final bracket (10 m segment).
+  d = float(col.segment_box(jnp.array([-5.0, 3.0, 0.0]), jnp.array([5.0, 3.0, 0.0]), h))
+  assert 1.0 - 0.5 * 10.0 * col._INVPHI ** col.GOLDEN_ITERS - 1e-6 <= d <= 1.0 + 1e-6
 
 
 def _obstacles(rng, k=3):
@@ -66,8 +68,8 @@ def test_pair_distances_match_mj_geomDistance(name, rng):
       ref = mujoco.mj_geomDistance(model, data, model.geom(a).id, model.geom(b).id, 10.0, fromto)
       if p >= len(cm.cc_pairs) and ref < 0:  # capsule/box penetration: sign exact, depth a bound
         assert self_d[k, p] < 1e-5, (a, b, self_d[k, p], ref)
-      else:
-        assert abs(self_d[k, p] - ref) < 1e-4, (a, b, self_d[k, p], ref)
+      else:  # exact for capsule pairs; a lower bound within 1e-4 where a box is involved
+        assert ref - 1e-4 < self_d[k, p] < ref + 1e-5, (a, b, self_d[k, p], ref)
     for r, a in enumerate(static_rows):
       is_box = a in cm.box_names
       for s, b in enumerate(box_names):
@@ -77,8 +79,8 @@ def test_pair_distances_match_mj_geomDistance(name, rng):
         ours = scene_d[k, r, s]
         if ref < 0:  # penetration of a box: sign exact, depth only bounded
           assert ours < 1e-5, (a, b, ours, ref)
-        else:
-          assert abs(ours - ref) < 1e-4, (a, b, ours, ref)
+        else:  # a lower bound within 1e-4
+          assert ref - 1e-4 < ours < ref + 1e-5, (a, b, ours, ref)
 
 
 @pytest.mark.parametrize("name", ["fixed_orientation", "dual_fixed", "triple", "tocabi_dual_fixed"])
