@@ -155,7 +155,7 @@ def test_embed_close(results):
                              atol=1e-6)
 
 
-def test_pad_unpad_and_errors():
+def test_pad_unpad_and_errors(monkeypatch):
   x = {"a": np.arange(6.0), "b": np.ones((6, 2))}
   padded, pad = sharding.pad_batch(x, 4)
   assert pad == 2 and padded["a"].tolist() == [0, 1, 2, 3, 4, 5, 5, 5]
@@ -168,7 +168,9 @@ def test_pad_unpad_and_errors():
   y, pad = sharding.shard_batch(np.arange(5.0), mesh)
   assert pad == -5 % mesh.size and y.sharding == sharding.batch_sharding(
       mesh, 1)
-  assert not sharding.maybe_initialize_distributed()  # no launcher env here
+  for var in ("JAX_COORDINATOR_ADDRESS", "SLURM_NTASKS", "OMPI_COMM_WORLD_SIZE"):
+    monkeypatch.delenv(var, raising=False)
+  assert not sharding.maybe_initialize_distributed()  # a single process
 
 
 if __name__ == "__main__":

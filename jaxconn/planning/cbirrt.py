@@ -467,20 +467,36 @@ def _init_batch(fns, cfg, params_axes, starts, goals, keys, params, lower, upper
                       starts, goals, keys, params, lower, upper)
 
 
-@functools.partial(jax.jit, static_argnames=("fns", "cfg", "params_axes"),
+@functools.partial(jax.jit, static_argnames=("fns", "cfg", "params_axes",
+                                             "mesh"),
                    donate_argnames=("state",))
 def _advance(fns, cfg, params_axes, state, params, lower, upper, max_iters,
-             num_ticks):
-  """Advances every running problem by up to num_ticks constrained steps."""
+             num_ticks, mesh):
+  """Advances every running problem by up to num_ticks constrained steps.
 
-  def cond(c):
-    return (c[0] < num_ticks) & jnp.any(c[1].status == Status.TIMEOUT)
+  Each device of ``mesh`` runs this loop on its own shard of the batch
+  (``shard_map``): its batch-wide reductions (search and edge sizes, the loop
+  condition) stay local, so a tick needs no cross-device collective and a
+  device whose problems are done stops early.
+  """
 
-  def body(c):
-    return c[0] + 1, _tick(fns, cfg, params_axes, c[1], params, lower, upper,
-                           max_iters)
+  def advance(state, params, lower, upper, max_iters, num_ticks):
+    def cond(c):
+      return (c[0] < num_ticks) & jnp.any(c[1].status == Status.TIMEOUT)
 
-  return jax.lax.while_loop(cond, body, (jnp.int32(0), state))[1]
+    def body(c):
+      return c[0] + 1, _tick(fns, cfg, params_axes, c[1], params, lower, upper,
+                             max_iters)
+
+    return jax.lax.while_loop(cond, body, (jnp.int32(0), state))[1]
+
+  batch, shared = jax.sharding.PartitionSpec(sharding.AXIS), jax.sharding.PartitionSpec()
+  params_specs = jax.tree.map(lambda ax: shared if ax is None else batch,
+                              params_axes, is_leaf=lambda x: x is None)
+  return jax.shard_map(
+      advance, mesh=mesh, out_specs=batch,
+      in_specs=(batch, params_specs, shared, shared, batch, shared))(
+          state, params, lower, upper, max_iters, num_ticks)
 
 
 @functools.partial(jax.jit, static_argnames=("fns", "cfg", "params_axes"))
@@ -622,11 +638,12 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
   lower, upper = sharding.replicate((lower, upper), mesh)
 
   state = _init_batch(*static, starts, goals, keys, params, lower, upper)
+  state, _ = sharding.shard_batch(state, mesh)  # the layout _advance returns
   # Compile every program before the clock starts.
   jax.block_until_ready(_paths(*static, state, params, lower, upper))
   one = np.asarray(starts[:1])
   _densify_edges(static, one, one, np.zeros(1, np.int32), params, lower, upper)
-  state = _advance(*static, state, params, lower, upper, budget, 0)
+  state = _advance(*static, state, params, lower, upper, budget, 0, mesh)
   status = sharding.to_host(state.status)
   time_s = np.full(num + pad, np.nan)
   ticks, sec_per_tick = cfg.steps_per_chunk, None
@@ -637,7 +654,7 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
       left = max(time_limit - elapsed, 0.0)
       ticks = int(np.clip(min(target_chunk_s, left) / sec_per_tick, 1, 1 << 16))
     chunk_start = time.perf_counter()
-    state = _advance(*static, state, params, lower, upper, budget, ticks)
+    state = _advance(*static, state, params, lower, upper, budget, ticks, mesh)
     status, iterations = sharding.to_host((state.status, state.iteration))
     now = time.perf_counter()
     sec_per_tick = (now - chunk_start) / ticks
