@@ -6,9 +6,12 @@ is sharded over a 1-D :class:`~jax.sharding.Mesh` with axis ``'batch'``;
 everything else (parameters, the dataset a training step gathers from, joint
 limits) is replicated. XLA's SPMD partitioner (GSPMD) then runs each device on
 its slice and inserts the collectives that batch-wide reductions need (the
-InfoNCE denominators, gradient sums, a planner's ``any(running)``), so the
-program means exactly what the single-device program means. One device is the
-special case of the same code (a mesh of one); nothing forks processes.
+InfoNCE denominators, gradient sums), so the program means exactly what the
+single-device program means. The planner's search loop is the exception: it
+runs per device under ``jax.shard_map`` (its per-tick batch reductions only
+size buffers, so they stay local and a tick needs no collective). One device
+is the special case of the same code (a mesh of one); nothing forks
+processes.
 
     mesh = sharding.batch_mesh()                  # all of jax.devices()
     x_sharded, pad = sharding.shard_batch(x, mesh)

@@ -32,7 +32,8 @@ previous one ended), so no problem idles while another finishes a long
 extension. The host calls one jitted chunk of ticks at a time, checks the wall
 clock between chunks and records when each problem was solved; solved or
 failed problems are frozen (no-ops). Chunk lengths are traced, so adapting them
-never recompiles. Each problem's result depends only on its key, start, goal
+never recompiles. The batch is sharded over all visible devices (``plan``'s
+``mesh``); each device advances its own shard, with no per-tick communication. Each problem's result depends only on its key, start, goal
 and params, not on the batch, the chunking or the device speed (a run stopped
 by the time limit can differ in how far it got), up to float rounding between
 differently shaped compiled programs (none seen on the toys, where the tests
