@@ -73,10 +73,37 @@ def solve_pose(task, key, obj_pos, obj_mat, *, restarts: int = 64, max_keep: int
   tp, tm = task.tool_targets(obj_pos, obj_mat)
   seeds = task.random_q(key, (restarts,))
   qs, err = jax.vmap(lambda q0: solve(task, tp, tm, q0, max_iters=max_iters, tol=tol))(seeds)
+  if len(task.arm_dofs) > 1:
+    qs, err = recombine_arms(task, qs, tp, tm, accept_tol)
   valid = jax.vmap(lambda q: task.is_valid(q, boxes, active, margin))(qs)
   cres = jax.vmap(lambda q: jnp.linalg.norm(task.residual(q)))(qs)
   valid = valid & (err < accept_tol) & (cres < constraint_tol)
   return qs, distinct_mask(qs, valid, min_dist, max_keep), err
+
+
+def recombine_arms(task, qs, target_pos, target_mat, accept_tol: float = 1e-4):
+  """Mixes the arms of R multi-arm IK results: (R, n) -> (R, n), pose errors (R,).
+
+  Given the object pose the arms' targets are independent, so a seed in which arm a
+  converged and arm b did not still holds a usable solution for arm a. Result r takes, for
+  every arm, that arm's r-th best seed (cycling over the seeds in which it converged), so a
+  pose is solved when every arm converged in SOME seed rather than all in the same one
+  (for three arms with per-seed success p: 1 - (1 - p)^R per arm instead of 1 - (1 - p^3)^R).
+  Arm-arm collisions of the mixed results are left to the validity check that follows.
+  """
+  r = qs.shape[0]
+  f = jax.vmap(lambda q: task.ik_residual(q, target_pos, target_mat))(qs)
+  arm_err = jnp.linalg.norm(f.reshape(r, -1, 6), axis=-1)            # (R, arms)
+  parts, start = [], 0
+  for a, dof in enumerate(task.arm_dofs):
+    order = jnp.argsort(arm_err[:, a])
+    n_ok = jnp.maximum(jnp.sum(arm_err[:, a] < accept_tol), 1)
+    pick = order[jnp.arange(r) % n_ok]
+    parts.append(qs[pick, start:start + dof])
+    start += dof
+  mixed = jnp.concatenate(parts, axis=1)
+  err = jax.vmap(lambda q: jnp.linalg.norm(task.ik_residual(q, target_pos, target_mat)))(mixed)
+  return mixed, err
 
 
 def solve_many(task, key, obj_pos, obj_mat, boxes=None, active=None, *, restarts: int = 64,

@@ -67,14 +67,19 @@ def tray_geometry():
   return (x_pos, x_mat), (c_pos, c_mat)
 
 
-# Chair: a 0.45 x 0.45 x 0.8 m rigid frame (seat plate, back plate, four legs). Chair frame at
-# the seat centre, z up, the back towards +x. Three top-down grasps: the seat's left and right
-# edges (left = reference arm) and the top of the back (third arm). Tool z points down.
+# Chair: a 0.45 x 0.45 x 0.5 m rigid frame (seat plate, a 0.24 x 0.25 m back plate between the
+# left and right arms' forearms, four 0.25 m legs).
+# Chair frame at the seat centre, z up, the back towards -x (towards the left / right arms).
+# Three top-down grasps on the seat's edges: left and right (left = reference arm) and front
+# (+x, the third arm facing them). Tool z points down. Legs and back are shorter than a
+# full-size chair (0.8 m) and no grasp is on the back's top so that the chair clears the 1.0 m
+# base box while every arm reaches its grasp: with 0.4 m legs and a grasp on top of a 0.4 m
+# back no pose was both collision-free and reachable by all three arms.
 CHAIR_NOMINAL = (np.array([0.65, 0.0, 1.35]), np.eye(3))
 _DOWN_X = np.diag([1.0, -1.0, -1.0])                       # tool x = +x, z = -z
 _DOWN_Y = np.array([[0.0, 1, 0], [1, 0, 0], [0, 0, -1]])    # tool x = +y, z = -z
 CHAIR_GRASPS = ((np.array([0.0, 0.225, 0.0]), _DOWN_X), (np.array([0.0, -0.225, 0.0]), _DOWN_X),
-                (np.array([0.225, 0.0, 0.40]), _DOWN_Y))
+                (np.array([0.225, 0.0, 0.0]), _DOWN_Y))
 
 
 def _inv(p, r):
@@ -157,7 +162,7 @@ TASK_DEFS = {
         (("left_", (0.0, 0.3, 1.006), 0.0), ("right_", (0.0, -0.3, 1.006), 0.0),
          ("top_", (1.35, 0.3, 1.006), math.pi)), "chair", False,
         (Box("base", (0.4, 0.0, 0.5), (1.35, 0.6, 0.5), "mount"),), _TRIPLE_LOW,
-        PoseRegion((0.5, -0.15, 1.25), (0.8, 0.15, 1.5), (-0.8, 0.8), 0.25), 128),
+        PoseRegion((0.45, -0.1, 1.28), (0.65, 0.1, 1.42), (-0.4, 0.4), 0.2), 128),
     "tocabi_dual": TaskDef(
         "tocabi_dual", "Tocabi's two arms carrying a tray (closed chain)", "tocabi", (), "tray", False,
         (), _TOCABI_TABLES, PoseRegion((0.2, -0.25, 0.95), (0.55, 0.25, 1.4), (-0.8, 0.8), 0.4), 64),
@@ -497,13 +502,13 @@ def _build_spec(d: TaskDef):
   else:
     obj.add_geom(name="chair_seat", type=mujoco.mjtGeom.mjGEOM_BOX, size=[0.225, 0.225, 0.015],
                  rgba=[0.5, 0.3, 0.1, 1], contype=0, conaffinity=0, group=panda.COLLISION_GROUP)
-    obj.add_geom(name="chair_back", type=mujoco.mjtGeom.mjGEOM_BOX, pos=[0.21, 0, 0.2], size=[0.015, 0.225, 0.2],
+    obj.add_geom(name="chair_back", type=mujoco.mjtGeom.mjGEOM_BOX, pos=[-0.21, 0, 0.14], size=[0.015, 0.12, 0.125],
                  rgba=[0.5, 0.3, 0.1, 1], contype=0, conaffinity=0, group=panda.COLLISION_GROUP)
     obj_boxes += ["chair_seat", "chair_back"]
     for k, (sx, sy) in enumerate(((1, 1), (1, -1), (-1, 1), (-1, -1))):
       name = f"chair_leg{k}"
       obj.add_geom(name=name, type=mujoco.mjtGeom.mjGEOM_CAPSULE, size=[0.015, 0, 0],
-                   fromto=[0.2 * sx, 0.2 * sy, -0.015, 0.2 * sx, 0.2 * sy, -0.4], rgba=[0.5, 0.3, 0.1, 1],
+                   fromto=[0.2 * sx, 0.2 * sy, -0.015, 0.2 * sx, 0.2 * sy, -0.25], rgba=[0.5, 0.3, 0.1, 1],
                    contype=0, conaffinity=0, group=panda.COLLISION_GROUP)
       obj_caps.append(name)
   info["obj_caps"], info["obj_boxes"] = obj_caps, obj_boxes

@@ -33,6 +33,12 @@ def test_box_sdf_hand_computed():
   assert 1.0 - 0.5 * 10.0 * col._INVPHI ** col.GOLDEN_ITERS - 1e-6 <= d <= 1.0 + 1e-6
 
 
+# Capsule/box and box/box distances are lower bounds: below the truth by at most half the
+# final golden-section bracket times the segment (edge) length; the longest edge in any
+# scene is the 2.7 m base box of `triple`.
+LOWER_BOUND_SLACK = 1e-4 + 0.5 * 2.7 * col._INVPHI ** col.GOLDEN_ITERS
+
+
 def _obstacles(rng, k=3):
   c = rng.uniform([0.2, -0.6, 0.2], [0.8, 0.6, 1.3], size=(k, 3))
   h = rng.uniform(0.03, 0.15, size=(k, 3))
@@ -69,7 +75,7 @@ def test_pair_distances_match_mj_geomDistance(name, rng):
       if p >= len(cm.cc_pairs) and ref < 0:  # capsule/box penetration: sign exact, depth a bound
         assert self_d[k, p] < 1e-5, (a, b, self_d[k, p], ref)
       else:  # exact for capsule pairs; a lower bound within 1e-4 where a box is involved
-        assert ref - 1e-4 < self_d[k, p] < ref + 1e-5, (a, b, self_d[k, p], ref)
+        assert ref - LOWER_BOUND_SLACK < self_d[k, p] < ref + 1e-5, (a, b, self_d[k, p], ref)
     for r, a in enumerate(static_rows):
       is_box = a in cm.box_names
       for s, b in enumerate(box_names):
@@ -79,8 +85,8 @@ def test_pair_distances_match_mj_geomDistance(name, rng):
         ours = scene_d[k, r, s]
         if ref < 0:  # penetration of a box: sign exact, depth only bounded
           assert ours < 1e-5, (a, b, ours, ref)
-        else:  # a lower bound within 1e-4
-          assert ref - 1e-4 < ours < ref + 1e-5, (a, b, ours, ref)
+        else:  # a lower bound, within the golden-section slack
+          assert ref - LOWER_BOUND_SLACK < ours < ref + 1e-5, (a, b, ours, ref)
 
 
 @pytest.mark.parametrize("name", ["fixed_orientation", "dual_fixed", "triple", "tocabi_dual_fixed"])
