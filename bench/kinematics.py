@@ -62,6 +62,7 @@ DATASET_TARGET_S = 60.0      # 50,000-sample dual_fixed dataset on one GPU
 IK_RESTARTS, IK_ITERS = 4, 150   # as jaxconn.data's defaults
 PROJECT_ITERS = 50               # Task.project's default
 ACCURACY_CONFIGS = 1000
+COLLISION_CONFIGS = 10_000
 IK_REACH_POSES = {"cpu": 100, "gpu": 2000, "quick": 16}   # poses of random valid q
 
 # Batch sizes (configurations; IK: poses, each with IK_RESTARTS seeds).
@@ -352,6 +353,45 @@ def _max_err(a, b) -> float:
   return float(np.max(np.abs(np.asarray(a, np.float64) - b)))
 
 
+def collision_agreement(task, key, num: int = COLLISION_CONFIGS, margin: float = 1e-3) -> dict:
+  """Our collision verdicts against MuJoCo C ``mj_collision`` on ``num`` random q.
+
+  Same model (``task.mj_model`` with 3 random obstacle boxes and the fixed scene layer, whose
+  explicit ``<pair>`` list is ours), float64 MuJoCo vs float32 jaxconn. Counts: agree,
+  disagree within the margin (either side's distance / depth below ``margin``), and
+  ``false_free_beyond_margin``: we say free where MuJoCo penetrates deeper than the margin
+  (must be 0).
+  """
+  rng = np.random.default_rng(int(jax.random.randint(key, (), 0, 2**31 - 1)))
+  obstacles = np.stack([rng.uniform([0.2, -0.6, 0.2], [0.8, 0.6, 1.3], (3, 3)),
+                        rng.uniform(0.03, 0.15, (3, 3))], 1)
+  model = task.mj_model(obstacles)
+  boxes, active = task.scene_boxes(obstacles)
+  qs = rng.uniform(task.lower, task.upper, size=(num, task.n))
+  fn = jax.jit(jax.vmap(lambda q: task.min_distance(q, jnp.asarray(boxes, jnp.float32),
+                                                    jnp.asarray(active))))
+  dist = np.asarray(fn(jnp.asarray(qs, jnp.float32)))
+  data = mujoco.MjData(model)
+  agree = near = false_free = mj_free_n = 0
+  for k in range(num):
+    data.qpos[:] = qs[k]
+    mujoco.mj_kinematics(model, data)
+    mujoco.mj_collision(model, data)
+    deepest = min((c.dist for c in data.contact[:data.ncon]), default=np.inf)
+    mj_free = data.ncon == 0
+    mj_free_n += mj_free
+    ours_free = dist[k] > 0
+    if ours_free == mj_free:
+      agree += 1
+    elif abs(dist[k]) < margin or abs(deepest) < margin:
+      near += 1
+    if ours_free and deepest < -margin:
+      false_free += 1
+  return {"configs": num, "margin": margin, "agree": agree, "disagree_within_margin": near,
+          "disagree_beyond_margin": num - agree - near, "false_free_beyond_margin": false_free,
+          "mujoco_free_fraction": mj_free_n / num}
+
+
 def accuracy(task, q32: jax.Array, ref: tuple, platform: str) -> dict:
   """Max abs errors against MuJoCo C (float64) for the fused walk and mjx.kinematics."""
   xpos, xmat, jacp, jacr = ref
@@ -526,6 +566,16 @@ def markdown(result: dict) -> str:
     lines.append(f"| {name} | {r['poses']} | {r['restarts']} | {r['max_iters']} | "
                  f"{r['success_fraction']:.1%} | {r['mean_solutions']:.1f} | "
                  f"{r['seconds_incl_compile']:.1f} |")
+  lines += ["", "## Collision verdicts against MuJoCo C", "",
+            "Random q within limits, 3 random obstacle boxes + the fixed scene; `mj_collision` "
+            "on the exported model (its `<pair>` list is ours) vs `task.min_distance` > 0.", "",
+            "| task | configs | agree | differ within 1 mm margin | differ beyond | "
+            "free where MuJoCo penetrates > margin | MuJoCo free |", "|---|---|---|---|---|---|---|"]
+  for name, t in result["tasks"].items():
+    a = t["collision_vs_mujoco"]
+    lines.append(f"| {name} | {a['configs']} | {a['agree']} | {a['disagree_within_margin']} | "
+                 f"{a['disagree_beyond_margin']} | {a['false_free_beyond_margin']} | "
+                 f"{a['mujoco_free_fraction']:.1%} |")
   lines += ["", "## Targets", ""]
   for key, tg in result["targets"].items():
     if key == "cpu_fk_jac_vs_mujoco_c":
@@ -587,6 +637,11 @@ def main():
     acc = accuracy(task, q32, ref, platform)
     log(f"  {name:18s} accuracy: fused xpos {acc['default']['fused_fk_xpos_m']:.2e} m, "
         f"mjx default {acc['default']['mjx_xpos_m']:.2e} m, highest {acc['highest']['mjx_xpos_m']:.2e} m")
+    agree = collision_agreement(task, jax.random.fold_in(key, 13),
+                                1000 if args.quick else COLLISION_CONFIGS)
+    log(f"  {name:18s} collision vs mj_collision on {agree['configs']} q: {agree['agree']} agree, "
+        f"{agree['disagree_within_margin']} within margin, {agree['false_free_beyond_margin']} "
+        "false free beyond margin")
     ops = bench_jax_ops(task, batches, ceil, key, log)
     reach = ik_reachable(task, jax.random.fold_in(key, 11),
                          IK_REACH_POSES[platform if not args.quick else "quick"])
@@ -596,7 +651,8 @@ def main():
         "nbody": int(task.model.nbody), "nq": task.n, "tool_sites": len(task.tool_sites),
         "ngeom": int(task.model.ngeom), "self_pairs": task.collision.num_self_pairs,
         "work": {op: work(task, op) for op in ("fk", "fk_jac", "project", "collision", "ik")},
-        "ops": ops, "mujoco_c": c, "accuracy": acc, "ik_reachable": reach}
+        "ops": ops, "mujoco_c": c, "accuracy": acc, "ik_reachable": reach,
+        "collision_vs_mujoco": agree}
   if args.dataset_time:
     try:
       result["dataset"] = dataset_time(platform, args.dataset_samples, log)
