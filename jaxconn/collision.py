@@ -80,19 +80,14 @@ def segment_box(p0, p1, half) -> jax.Array:
   f = lambda t: box_sdf(p0 + t * seg, half)  # noqa: E731
   zero, one = jnp.zeros((), p0.dtype), jnp.ones((), p0.dtype)
   c, d = one - _INVPHI, zero + _INVPHI
-  state = (zero, one, c, d, f(c), f(d))
-
-  def body(_, st):
-    a, b, c, d, fc, fd = st
+  a, b, fc, fd = zero, one, f(c), f(d)
+  for _ in range(GOLDEN_ITERS):  # unrolled: one fused kernel (a lax loop is ~30% slower on CPU)
     left = fc < fd                      # minimiser in [a, d]: drop (d, b]
     a, b = jnp.where(left, a, c), jnp.where(left, d, b)
     x = jnp.where(left, b - _INVPHI * (b - a), a + _INVPHI * (b - a))
     fx = f(x)
     c, d = jnp.where(left, x, d), jnp.where(left, c, x)
     fc, fd = jnp.where(left, fx, fd), jnp.where(left, fc, fx)
-    return a, b, c, d, fc, fd
-
-  a, b, _, _, fc, fd = jax.lax.fori_loop(0, GOLDEN_ITERS, body, state, unroll=True)
   best = jnp.minimum(jnp.minimum(fc, fd), jnp.minimum(f(zero), f(one)))
   return best - 0.5 * (b - a) * _safe_norm(seg)
 
