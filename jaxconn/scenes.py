@@ -22,8 +22,15 @@ Sampling (all ranges are `SCENE_SPECS`, per task):
   * ``dual`` / ``dual_fixed``: the tray over the right table (y in [-0.48, -0.28]) or the
     left table (y in [0.28, 0.48]), x in [0.40, 0.60], z in [0.72, 0.95] (table top at
     0.60), yaw +-0.4; ``dual`` adds +-0.2 rad roll / pitch.
-  * ``triple``: the chair in front of the arms at a "near" place (x in [0.55, 0.62]) and a
-    "far" place (x in [0.66, 0.75]), see `SCENE_SPECS` for the narrow reachable ranges.
+  * ``triple``: the chair (seat centre; legs reach 0.265 m below it) held by all three arms,
+    clear of the four low boxes (tops at z = 1.165): a "high" place with the legs above the
+    boxes, x in [0.50, 0.62], y in [0.02, 0.10], z in [1.45, 1.50], yaw +-0.25, tilt +-0.1
+    (the -y side of it is mostly out of reach), and a "far" place with the seat low and the
+    legs beside / in front of the boxes, x in [0.69, 0.75], y in [-0.04, 0.01], z in
+    [1.33, 1.40], yaw +-0.1, tilt +-0.05 (larger yaw / tilt swings a leg into a box). Checked
+    with 16 poses and 16 IK restarts each in the fixed scene: 13 / 16 (high) and 10 / 16 (far)
+    poses clear and with >= 2 candidates; a seat nearer the arms (x < 0.4, where the legs
+    would clear the boxes) is out of the third arm's reach.
   * ``tocabi_dual`` / ``tocabi_dual_fixed``: the tray over Tocabi's right table
     (y in [-0.40, -0.22], z in [0.92, 1.10]) or the left table (y in [0.20, 0.30],
     z in [1.00, 1.12]; the left side reaches less far out with this tray grasp), x in
@@ -34,6 +41,11 @@ Sampling (all ranges are `SCENE_SPECS`, per task):
   and the arm configurations that reach around it); one sits near the start and one near
   the goal (above / beside the object: they rule out some elbow postures there and leave
   others, so the candidate sets are split into reachable and blocked homotopy classes).
+  ``triple`` cannot put a box between the places without blocking the chair itself: its
+  "between" box stands in the right arm's elbow-out region (x in [0.10, 0.40], y in
+  [-0.65, -0.45], z in [1.45, 1.75], beside the path from the high to the far place), and
+  the start / goal boxes sit where the third arm's elbow is (object + x in [0.45, 0.70],
+  y in [0.20, 0.45], z in [-0.05, 0.20], half sizes 0.03-0.06).
 - Rejection: a scene is rejected and resampled when the held object at the start or goal
   pose is closer than `OBJECT_CLEARANCE` to any box (fixed scene or obstacle) — then every
   candidate would collide — or when either side has fewer than `MIN_CANDIDATES` candidates.
@@ -150,11 +162,11 @@ SCENE_SPECS = {
     "dual": _dual(0.2),
     "dual_fixed": _dual(0.0, max_iters=150),  # 150 as in the packaged file (the others: 100, cheaper)
     "triple": SceneSpec(
-        places=(PoseRange((0.58, 0.0, 1.28), (0.64, 0.12, 1.34), (-0.3, 0.0), 0.1),
-                PoseRange((0.64, 0.0, 1.28), (0.72, 0.12, 1.34), (0.0, 0.5), 0.1)),
-        obstacles=(BoxRange("world", (0.55, -0.75, 1.30), (0.85, -0.55, 1.70), (0.03, 0.03, 0.05), (0.08, 0.08, 0.12)),
-                   BoxRange("start", (-0.10, -0.55, 0.10), (0.10, -0.40, 0.30), (0.03, 0.03, 0.03), (0.06, 0.06, 0.06)),
-                   BoxRange("goal", (-0.10, 0.40, 0.10), (0.10, 0.55, 0.30), (0.03, 0.03, 0.03), (0.06, 0.06, 0.06)))),
+        places=(PoseRange((0.50, 0.02, 1.45), (0.62, 0.10, 1.50), (-0.25, 0.25), 0.1),  # high: legs over the low boxes
+                PoseRange((0.69, -0.04, 1.33), (0.75, 0.01, 1.40), (-0.1, 0.1), 0.05)),   # far: legs beside them
+        obstacles=(BoxRange("world", (0.10, -0.65, 1.45), (0.40, -0.45, 1.75), (0.03, 0.03, 0.05), (0.08, 0.06, 0.12)),
+                   BoxRange("start", (0.45, 0.20, -0.05), (0.70, 0.45, 0.20), (0.03, 0.03, 0.03), (0.06, 0.06, 0.06)),
+                   BoxRange("goal", (0.45, 0.20, -0.05), (0.70, 0.45, 0.20), (0.03, 0.03, 0.03), (0.06, 0.06, 0.06)))),
     "tocabi_dual": _tocabi(0.15),
     "tocabi_dual_fixed": _tocabi(0.0),
 }

@@ -61,12 +61,17 @@ def test_candidates_valid_in_their_scene_with_mujoco(generated):
         assert np.sqrt(e_t @ e_t + e_r ** 2 + tray_z[0] ** 2 + tray_z[1] ** 2) < 1e-4
 
 
+def _place_index(spec, pos):
+  lo, hi = np.array([p.lo for p in spec.places]), np.array([p.hi for p in spec.places])
+  inside = np.all((pos[:, None] >= lo - 1e-6) & (pos[:, None] <= hi + 1e-6), axis=-1)
+  assert np.all(inside.sum(1) == 1)
+  return inside.argmax(1)
+
+
 def test_start_and_goal_in_their_places(generated):
   spec = scenes.SCENE_SPECS[TASK]
-  lo, hi = np.array([p.lo for p in spec.places]), np.array([p.hi for p in spec.places])
   for pos in (generated.start_pos, generated.goal_pos):
-    inside = np.all((pos[:, None] >= lo - 1e-6) & (pos[:, None] <= hi + 1e-6), axis=-1)
-    assert np.all(inside.sum(1) == 1)
+    _place_index(spec, pos)
   # Start and goal are on different tables; level trays (*_fixed).
   assert np.all(np.sign(generated.start_pos[:, 1]) != np.sign(generated.goal_pos[:, 1]))
   np.testing.assert_allclose(generated.start_mat[:, :, 2], [[0, 0, 1]] * 2, atol=1e-6)
@@ -102,3 +107,28 @@ def test_missing_corrupt_and_wrong_files(generated, tmp_path):
   np.savez(bad, **d)
   with pytest.raises(ValueError, match=r"goal_q has shape .*expected .*regenerate"):
     scenes.load_scenes(TASK, bad)
+
+
+@pytest.mark.parametrize("name", sorted(scenes.SCENE_SPECS))
+def test_packaged_scenes(name):
+  s = scenes.load_scenes(name)
+  assert len(s) == 100 and s.seed == 0 and s.attempts >= scenes.MIN_CANDIDATES
+  assert s.max_iters == scenes.SCENE_SPECS[name].max_iters
+  assert np.all(s.num_candidates() >= scenes.MIN_CANDIDATES)
+  spec = scenes.SCENE_SPECS[name]
+  assert np.all(_place_index(spec, s.start_pos) != _place_index(spec, s.goal_pos))
+
+
+def test_packaged_triple_candidates_valid_with_mujoco():
+  s = scenes.load_scenes("triple")
+  task = s.task
+  for i in range(2):
+    model = task.mj_model(obstacles=s.obstacles_for(i), layers=("mount", "scene"))
+    data = mujoco.MjData(model)
+    for cands, pos in ((s.start_candidates(i), s.start_pos[i]), (s.goal_candidates(i), s.goal_pos[i])):
+      for q in cands[:4].astype(np.float64):
+        data.qpos[:] = q
+        mujoco.mj_kinematics(model, data)
+        mujoco.mj_collision(model, data)
+        assert data.ncon == 0
+        np.testing.assert_allclose(data.site_xpos[task.object_site], pos, atol=2e-4)
