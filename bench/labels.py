@@ -61,6 +61,19 @@ def synthetic(num: int, dim: int = 14, manifold: int = 8, seed: int = 0) -> np.n
   return x.astype(np.float32)
 
 
+def estimate_unrun(scales, measured: dict) -> float:
+  """Seconds of the baseline scales not run, scaled by n_neighbors from the measured ones.
+
+  UMAP's work per scale (graph construction and layout epochs x edges) grows about linearly
+  with n_neighbors; the estimate uses the measured seconds per neighbour (which include
+  numba's first-call compilation, so it errs high for the small scales).
+  """
+  if not measured:
+    return float("nan")
+  per_neighbour = np.mean([sec / k for (k, _), sec in measured.items()])
+  return float(sum(per_neighbour * k for k, md in scales if (k, md) not in measured))
+
+
 def _plain(x: np.ndarray, k: int, md: float, n_components: int, seed: int,
            cfg: dict) -> tuple[np.ndarray, float]:
   import umap  # pylint: disable=g-import-not-at-top
@@ -108,12 +121,7 @@ def main():
     print(f"  baseline n_neighbors={k:3d} min_dist={md:.2f}: {lab.max() + 1:4d} "
           f"clusters, {sec:6.1f} s", flush=True)
   measured = sum(s for _, s in base.values())
-  per_k = {}
-  for (k, _), (_, sec) in base.items():
-    per_k.setdefault(k, []).append(sec)
-  extrapolated = measured + sum(
-      np.mean(per_k.get(k, [max(s for _, s in base.values())]))
-      for k, md in scales if (k, md) not in base)
+  extrapolated = measured + estimate_unrun(scales, {k: s for k, (_, s) in base.items()})
 
   rows = []
   for i, (k, md) in enumerate(scales):
@@ -154,7 +162,8 @@ def main():
       f"HDBSCAN, worker processes): **{ours_s:.1f} s** (target {TARGET_S:.0f} s: "
       f"{'met' if ours_s <= TARGET_S else 'NOT met'}).",
       f"- plain umap.UMAP per scale: {measured:.1f} s for {len(base)} scale(s)"
-      + (f", {extrapolated:.0f} s estimated for all" if len(base) < len(scales) else "")
+      + (f", {extrapolated:.0f} s estimated for all (unrun scales scaled by n_neighbors)"
+         if len(base) < len(scales) else "")
       + f"; speed-up {extrapolated / ours_s:.1f}x.",
       "- ours' per-scale seconds run concurrently in worker processes, so they add up to "
       "more than the total; the limit here is UMAP's single-threaded SGD layout "
