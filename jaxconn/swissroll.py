@@ -171,7 +171,7 @@ def plot_multiscale(x: np.ndarray, labelset: LabelSet, path: str | os.PathLike,
     ax.scatter(x[:, 0], x[:, 2], x[:, 1], c=c, s=1, linewidths=0)
     ax.set_title(f"k={nn}, d={md:g}\n{n_cl} clusters", fontsize=8)
     ax.set_axis_off()
-    ax.view_init(elev=15, azim=-70)
+    ax.view_init(elev=60, azim=-65)  # looking down the roll axis: the spiral and its gaps show
     ax2 = fig.add_subplot(2, k, k + i + 1)
     if labelset.embeddings is not None:
       e = labelset.embeddings[i]
