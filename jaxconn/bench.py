@@ -59,12 +59,13 @@ import pathlib
 import platform
 import subprocess
 import sys
-import tempfile
 import time
 from collections.abc import Callable, Sequence
 from typing import Any
 
 import numpy as np
+
+from jaxconn._io import atomic_write
 
 __all__ = ["PAPER_CBIRRT", "PANDA_TASKS", "STRATEGIES", "TOCABI_TASKS",
            "main", "run_task", "select_pairs", "write_tables"]
@@ -150,22 +151,8 @@ def select_pairs(strategy: str, starts: np.ndarray, start_mask: np.ndarray,
 # ------------------------------------------------------------ host utils ---
 
 
-def _atomic_write(path: pathlib.Path, write: Callable[[Any], None], mode="w"):
-  path.parent.mkdir(parents=True, exist_ok=True)
-  fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp", dir=path.parent)
-  try:
-    with os.fdopen(fd, mode) as f:
-      write(f)
-      f.flush()
-      os.fsync(f.fileno())
-    os.replace(tmp, path)
-  except BaseException:
-    pathlib.Path(tmp).unlink(missing_ok=True)
-    raise
-
-
 def _write_json(path: pathlib.Path, obj: Any):
-  _atomic_write(path, lambda f: json.dump(obj, f, indent=1, sort_keys=True))
+  atomic_write(path, lambda f: json.dump(obj, f, indent=1, sort_keys=True))
 
 
 def _finite(x) -> float | None:
@@ -437,7 +424,7 @@ def _store(rec, q: Query, task_name, scenes, xml_path, out, result, n_start, n_g
     rel = None
     if bool(res.success[b]):
       rel = pathlib.Path(task_name) / "paths" / f"{rec['planner']}_{q.strategy}_{q.scene}.npy"
-      _atomic_write(out / rel, lambda f: np.save(f, path), mode="wb")
+      atomic_write(out / rel, lambda f: np.save(f, path), mode="wb")
       rel = str(rel)
     entry.update(success=bool(res.success[b]), status=cbirrt.Status(int(res.status[b])).name,
                  time_s=_finite(res.time_s[b]), iterations=int(res.iterations[b]),
@@ -535,7 +522,7 @@ def write_tables(out: str | os.PathLike = "results", planner: str = "cbirrt") ->
             f"{length} | "
             f"{st['check_ok']}/{st['checked']} | {pm:.3f} ± {ps:.3f} | {pr} |")
     path = out / name
-    _atomic_write(path, lambda f: f.write("\n".join(lines) + "\n"))
+    atomic_write(path, lambda f: f.write("\n".join(lines) + "\n"))
     written.append(path)
   if recs:
     written.append(_bar_chart(out, recs))

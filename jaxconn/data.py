@@ -33,6 +33,7 @@ import numpy as np
 
 from jaxconn import ik as ik_lib
 from jaxconn import sharding
+from jaxconn._io import atomic_write
 from jaxconn import tasks as tasks_lib
 
 DEFAULTS = dict(num_samples=50_000, mode="ik", tol=1e-4, chunk_size=2048, restarts=4, max_iters=150, seed=None)
@@ -57,19 +58,11 @@ def _cfg(data_cfg: Mapping | None) -> dict:
 
 
 def atomic_save_npz(path: pathlib.Path, **arrays) -> None:
-  path = pathlib.Path(path)
-  path.parent.mkdir(parents=True, exist_ok=True)
-  tmp = path.with_name(path.name + ".tmp.npz")
-  np.savez(tmp, **arrays)
-  os.replace(tmp, path)
+  atomic_write(path, lambda f: np.savez(f, **arrays), mode="wb")
 
 
 def atomic_write_text(path: pathlib.Path, text: str) -> None:
-  path = pathlib.Path(path)
-  path.parent.mkdir(parents=True, exist_ok=True)
-  tmp = path.with_name(path.name + ".tmp")
-  tmp.write_text(text)
-  os.replace(tmp, path)
+  atomic_write(path, lambda f: f.write(text))
 
 
 def _chunk_fn(task, mode: str, chunk: int, restarts: int, tol: float, max_iters: int, *,

@@ -24,7 +24,6 @@ import hashlib
 import json
 import os
 import pathlib
-import tempfile
 from collections.abc import Mapping
 from typing import Any
 
@@ -34,6 +33,7 @@ import jax.numpy as jnp
 import numpy as np
 
 from jaxconn import sharding
+from jaxconn._io import atomic_write
 from jaxconn.nn.models import ConnectivityModel
 
 __all__ = ["BUNDLE_NAME", "BundleError", "FeatureModel", "read_bundle",
@@ -82,19 +82,7 @@ def save_bundle(path: str | os.PathLike, variables: Mapping[str, Any], *,
   }
   header["model"]["hidden"] = [int(w) for w in header["model"]["hidden"]]
   blob = _MAGIC + json.dumps(header, sort_keys=True).encode() + b"\n" + payload
-  path.parent.mkdir(parents=True, exist_ok=True)
-  fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp",
-                             dir=path.parent)
-  try:
-    with os.fdopen(fd, "wb") as f:
-      f.write(blob)
-      f.flush()
-      os.fsync(f.fileno())
-    os.replace(tmp, path)
-  except BaseException:
-    pathlib.Path(tmp).unlink(missing_ok=True)
-    raise
-  return path
+  return atomic_write(path, lambda f: f.write(blob), mode="wb")
 
 
 def read_bundle(path: str | os.PathLike) -> tuple[dict, dict]:
