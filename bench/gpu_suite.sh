@@ -4,7 +4,9 @@
 #   bash bench/gpu_suite.sh [STAGES]   STAGES: comma list of kin,train,query,kin_all,paper,models,plan
 #
 # Installs the wheels carried in .whl/ (mujoco, mujoco-mjx, umap-learn, ...; see README),
-# runs the benchmarks, and copies results/*gpu* and the logs to $OUT (or results/).
+# runs the benchmarks, and packs results/*gpu*, the logs and the models into one archive,
+# $OUT/gpu_suite.tgz, refreshed after every stage (the device tool returns at most 8 files,
+# so a stage that runs out of time still leaves the earlier stages' results).
 set -uo pipefail
 cd "$(dirname "$0")/.."
 STAGES="${1:-kin,train,query,kin_all}"
@@ -16,14 +18,20 @@ else
   export PYTHONPATH="$PWD"
 fi
 export PYTHONUNBUFFERED=1 TF_CPP_MIN_LOG_LEVEL=2
-OUTDIR="${OUT:-results}"
-mkdir -p "$OUTDIR" results
+FINAL="${OUT:-results}"
+OUTDIR=/tmp/gpu_suite_out
+mkdir -p "$OUTDIR" "$FINAL" results
+pack() {
+  cp -r results/*gpu* "$OUTDIR/" 2>/dev/null || true
+  tar -czf "$FINAL/gpu_suite.tgz.tmp" -C "$OUTDIR" . && mv "$FINAL/gpu_suite.tgz.tmp" "$FINAL/gpu_suite.tgz"
+}
 nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv | tee "$OUTDIR/gpu.txt"
 run() {  # run NAME TIMEOUT CMD...
   local name=$1 limit=$2; shift 2
   echo "=== $name ($(date -u +%T)) ==="
   timeout "$limit" "$@" 2>&1 | grep -v -i "warp" | tee "$OUTDIR/$name.log"
   echo "=== $name rc=${PIPESTATUS[0]} ($(date -u +%T)) ==="
+  pack
 }
 [[ ",$STAGES," == *",kin,"* ]] && run kinematics_dual_fixed 240 \
   python3 bench/kinematics.py --tasks dual_fixed --dataset-time --tag _dual_fixed
@@ -38,6 +46,7 @@ if [[ ",$STAGES," == *",paper,"* ]]; then  # the full paper config of dual_fixed
   mkdir -p "$OUTDIR/models/dual_fixed_paper"
   cp /tmp/runs/dual_fixed_paper/{model.bundle,summary.json,config.json,loss.png,features.png} \
     "$OUTDIR/models/dual_fixed_paper/" 2>/dev/null
+  pack
 fi
 if [[ ",$STAGES," == *",models,"* ]]; then  # reduced models for the planning benchmark
   for t in ${MODEL_TASKS:-fixed_orientation dual dual_fixed triple tocabi_dual tocabi_dual_fixed}; do
@@ -46,9 +55,10 @@ if [[ ",$STAGES," == *",models,"* ]]; then  # reduced models for the planning be
       --config.data.num_samples="${MODEL_N:-20000}" --config.train.epochs="${MODEL_EPOCHS:-1000}"
     mkdir -p "$OUTDIR/models/$t"
     cp /tmp/runs/$t/{model.bundle,summary.json,config.json,loss.png} "$OUTDIR/models/$t/" 2>/dev/null
+    pack
   done
 fi
 [[ ",$STAGES," == *",plan,"* ]] && run plan 420 \
   python3 -m jaxconn.bench --out results/gpu --time-limit 100 ${PLAN_ARGS:-}
-cp -r results/*gpu* "$OUTDIR/" 2>/dev/null || true
-ls -la "$OUTDIR"
+pack
+ls -laR "$OUTDIR" | head -80
