@@ -19,7 +19,6 @@ import os
 import pathlib
 import platform
 import sys
-import tempfile
 import time
 
 import jax
@@ -29,6 +28,7 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from jaxconn import config_utils, sharding, train  # pylint: disable=g-import-not-at-top
+from jaxconn._io import atomic_write  # pylint: disable=g-import-not-at-top
 from jaxconn.nn import losses, models  # pylint: disable=g-import-not-at-top
 
 H100_TARGET_S = 300.0
@@ -69,12 +69,7 @@ def write_results(stem: str, result: dict, markdown: str) -> list[pathlib.Path]:
   paths = []
   for suffix, text in ((".json", json.dumps(result, indent=2) + "\n"),
                        (".md", markdown)):
-    path = out / f"{stem}{suffix}"
-    fd, tmp = tempfile.mkstemp(dir=out, prefix=path.name, suffix=".tmp")
-    with os.fdopen(fd, "w") as f:
-      f.write(text)
-    os.replace(tmp, path)
-    paths.append(path)
+    paths.append(atomic_write(out / f"{stem}{suffix}", lambda f, t=text: f.write(t)))
   return paths
 
 

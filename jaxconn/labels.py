@@ -48,7 +48,6 @@ import itertools
 import json
 import multiprocessing
 import os
-import tempfile
 import time
 from collections.abc import Mapping
 from typing import Any
@@ -61,6 +60,7 @@ import numpy as np
 import scipy.sparse
 
 from jaxconn import sharding
+from jaxconn._io import atomic_write
 
 __all__ = [
     "LabelSet",
@@ -606,9 +606,6 @@ def compute_labels(x: np.ndarray,
 
 def save_labels(path: str | os.PathLike, labelset: LabelSet) -> None:
   """Writes a LabelSet to ``path`` (.npz) atomically (tmp file + replace)."""
-  path = os.fspath(path)
-  folder = os.path.dirname(os.path.abspath(path))
-  os.makedirs(folder, exist_ok=True)
   arrays = dict(
       format_version=np.int64(_FORMAT_VERSION),
       labels=np.asarray(labelset.labels, np.int32),
@@ -617,17 +614,7 @@ def save_labels(path: str | os.PathLike, labelset: LabelSet) -> None:
       stats=np.asarray(json.dumps(labelset.stats)))
   if labelset.embeddings is not None:
     arrays["embeddings"] = np.asarray(labelset.embeddings, np.float32)
-  fd, tmp = tempfile.mkstemp(dir=folder, prefix=".labels-", suffix=".tmp")
-  try:
-    with os.fdopen(fd, "wb") as f:
-      np.savez(f, **arrays)
-      f.flush()
-      os.fsync(f.fileno())
-    os.replace(tmp, path)
-  except BaseException:
-    if os.path.exists(tmp):
-      os.remove(tmp)
-    raise
+  atomic_write(path, lambda f: np.savez(f, **arrays), mode="wb")
 
 
 def load_labels(path: str | os.PathLike) -> LabelSet:

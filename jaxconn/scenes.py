@@ -81,6 +81,7 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
+from jaxconn._io import atomic_write
 from jaxconn import collision as col
 from jaxconn import data as data_lib
 from jaxconn import ik as ik_lib
@@ -357,15 +358,11 @@ class Scenes:
 
   def save(self, path: str | os.PathLike) -> pathlib.Path:
     """Writes the compressed ``.npz`` atomically (temp file + os.replace); returns the path."""
-    path = pathlib.Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp.npz")
-    np.savez_compressed(tmp, task=np.array(self.task_name), seed=np.array(self.seed),
-                        attempts=np.array(self.attempts), max_iters=np.array(self.max_iters),
-                        margin=np.array(self.margin), format_version=np.array(FORMAT_VERSION),
-                        version=np.array(self.version), **self.arrays())
-    os.replace(tmp, path)
-    return path
+    return atomic_write(path, lambda f: np.savez_compressed(
+        f, task=np.array(self.task_name), seed=np.array(self.seed),
+        attempts=np.array(self.attempts), max_iters=np.array(self.max_iters),
+        margin=np.array(self.margin), format_version=np.array(FORMAT_VERSION),
+        version=np.array(self.version), **self.arrays()), mode="wb")
 
 
 def scenes_path(task_name: str, path: str | os.PathLike | None = None) -> pathlib.Path:

@@ -25,10 +25,10 @@ basis of the surface's tangent plane, so null-space augmentation
 from __future__ import annotations
 
 import os
-import tempfile
 
 import numpy as np
 
+from jaxconn._io import atomic_write
 from jaxconn.labels import LabelSet
 
 __all__ = ["component_recovery", "make_dataset", "plot_multiscale",
@@ -182,16 +182,8 @@ def plot_multiscale(x: np.ndarray, labelset: LabelSet, path: str | os.PathLike,
   if title:
     fig.suptitle(title)
   fig.tight_layout()
-  path = os.fspath(path)
-  folder = os.path.dirname(os.path.abspath(path))
-  os.makedirs(folder, exist_ok=True)
-  ext = os.path.splitext(path)[1].lstrip(".") or "png"
-  fd, tmp = tempfile.mkstemp(dir=folder, prefix=".plot-", suffix="." + ext)
-  os.close(fd)
+  ext = os.path.splitext(os.fspath(path))[1].lstrip(".") or "png"
   try:
-    fig.savefig(tmp, format=ext, dpi=150)
-    os.replace(tmp, path)
+    atomic_write(path, lambda f: fig.savefig(f, format=ext, dpi=150), mode="wb")
   finally:
     plt.close(fig)
-    if os.path.exists(tmp):
-      os.remove(tmp)

@@ -25,6 +25,7 @@ import jax.numpy as jnp
 import mujoco
 import numpy as np
 
+from jaxconn._io import atomic_write
 from jaxconn import collision as col
 from jaxconn import constraints as cons
 from jaxconn import kinematics as kin
@@ -403,11 +404,7 @@ class Task:
         g.pos, g.size = PARKED[0].tolist(), PARKED[1].tolist()
     xml = spec.to_xml()
     path = os.fspath(path)
-    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
-    tmp = path + ".tmp"
-    with open(tmp, "w") as f:
-      f.write(xml)
-    os.replace(tmp, path)
+    atomic_write(path, lambda f: f.write(xml))
     return path
 
   def mj_model(self, obstacles=None, layers: Sequence[str] = ("mount", "scene")) -> mujoco.MjModel:
