@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The GPU benchmark suite in one call (device machine: Python 3.12, CUDA jax, no network).
 #
-#   bash bench/gpu_suite.sh [STAGES]   STAGES: comma list of kin,train,query,kin_all,paper,models,plan
+#   bash bench/gpu_suite.sh [STAGES]   STAGES: comma list of kin,train,query,dual_data,kin_all,paper,models,plan
 #
 # Installs the wheels carried in .whl/ (mujoco, mujoco-mjx, umap-learn, ...; see README),
 # runs the benchmarks, and packs results/*gpu*, the logs and the models into one archive,
@@ -37,6 +37,13 @@ run() {  # run NAME TIMEOUT CMD...
   python3 bench/kinematics.py --tasks dual_fixed --dataset-time --tag _dual_fixed
 [[ ",$STAGES," == *",train,"* ]] && run train 90 python3 bench/train.py --steps 200
 [[ ",$STAGES," == *",query,"* ]] && run query 45 python3 bench/query.py --repeats 100
+[[ ",$STAGES," == *",dual_data,"* ]] && run dual_data 200 python3 -c "
+import numpy as np, time
+from jaxconn import data
+t = time.perf_counter()
+p = data.generate('dual', dict(num_samples=50000, chunk_size=65536), '/tmp/data_dual', seed=0)
+print(f'dual 50k dataset: {time.perf_counter() - t:.1f} s -> {p}')
+np.savez_compressed('$OUTDIR/dual_q50k.npz', q=data.load_dataset(p)['q'])"  # for bench/labels.py --data
 [[ ",$STAGES," == *",kin_all,"* ]] && run kinematics_all "${KIN_ALL_S:-200}" \
   python3 bench/kinematics.py --quick --tag _others \
   --tasks fixed_orientation,dual,tocabi_dual,tocabi_dual_fixed,triple
@@ -60,5 +67,9 @@ if [[ ",$STAGES," == *",models,"* ]]; then  # reduced models for the planning be
 fi
 [[ ",$STAGES," == *",plan,"* ]] && run plan 420 \
   python3 -m jaxconn.bench --out results/gpu --time-limit 100 ${PLAN_ARGS:-}
+# allpairs: every start x goal pair of 100 dual_fixed scenes (models from the models stage)
+[[ ",$STAGES," == *",allpairs,"* ]] && run allpairs "${ALLPAIRS_S:-540}" \
+  python3 -m jaxconn.allpairs --task dual_fixed --scenes 100 --time-limit 10 --max-candidates 8 \
+  --checkpoint "/tmp/runs/{task}" --out results/gpu_allpairs --no-progress ${ALLPAIRS_ARGS:-}
 pack
 ls -laR "$OUTDIR" | head -80
