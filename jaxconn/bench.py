@@ -67,12 +67,16 @@ import numpy as np
 
 from jaxconn._io import atomic_write
 
-__all__ = ["PAPER_CBIRRT", "PANDA_TASKS", "STRATEGIES", "TOCABI_TASKS",
-           "main", "run_task", "select_pairs", "write_tables"]
+__all__ = ["PAPER_CBIRRT", "PANDA_TASKS", "PEER_PLANNERS", "STRATEGIES", "TOCABI_TASKS",
+           "add_query_args", "main", "prepare_queries", "run_task", "select_pairs",
+           "write_tables"]
 
 FORMAT, VERSION = "jaxconn-bench", 1
 STRATEGIES = ("random", "joint", "feature")
 PLANNERS = ("cbirrt", "latent")
+# Peer planners run outside this module (bench/peers/); their records, when
+# present in the out dir, get columns beside ours in the tables.
+PEER_PLANNERS = {"ompl": "OMPL"}
 PANDA_TASKS = ("fixed_orientation", "dual", "dual_fixed", "triple")
 TOCABI_TASKS = ("tocabi_dual", "tocabi_dual_fixed")
 ALL_TASKS = PANDA_TASKS + TOCABI_TASKS
@@ -266,6 +270,67 @@ class Query:
   goal_index: int = -1
 
 
+@dataclasses.dataclass
+class Prepared:
+  """What ``prepare_queries`` sets up for a run's pending scenes (row r = pending[r])."""
+  pending: list[int]            # scene indices with queries to run
+  xml: dict[int, pathlib.Path]  # scene -> exported MJCF
+  row: dict[int, int]           # scene -> row
+  params: Any                   # stacked SceneParams (rows)
+  start_q: np.ndarray           # (R, K, n) float32
+  goal_q: np.ndarray            # (R, G, n) float32
+  start_mask: np.ndarray        # (R, K) candidates the planner accepts
+  goal_mask: np.ndarray         # (R, G)
+
+
+def prepare_queries(task, scenes, todo: Sequence[Query], records: dict[str, dict],
+                    out: pathlib.Path, fns, *, seed: int, checkpoint: str,
+                    train_arg: str | None, log=print) -> Prepared:
+  """Exports the pending scenes' MJCF, filters their candidates with ``candidate_ok``
+  and sets each query's start / goal index by its strategy (-1: no accepted candidate).
+
+  Shared by ``run_task`` and bench/peers/, so every planner gets the same pairs.
+  """
+  from jaxconn.planning import tasks as ptasks
+  pending = sorted({q.scene for q in todo})
+  xml = {}
+  for i in pending:
+    xml[i] = out / "scenes_xml" / f"{task.name}_{i}.xml"
+    if not xml[i].exists():
+      if hasattr(scenes, "export_xml"):
+        scenes.export_xml(i, xml[i])
+      else:
+        task.export_xml(xml[i], obstacles=np.asarray(scenes.obstacles[i]))
+
+  # Candidates the planner accepts as start / goal.
+  params = [ptasks.scene_params(task, np.asarray(scenes.obstacles[i])) for i in pending]
+  batch_params = ptasks.stack_params(params)
+  ok_fn = ptasks.candidate_ok(task, fns)
+  sq = np.asarray(scenes.start_q, np.float32)[pending]
+  gq = np.asarray(scenes.goal_q, np.float32)[pending]
+  smask = np.asarray(scenes.start_mask, bool)[pending] & np.asarray(ok_fn(sq, batch_params))
+  gmask = np.asarray(scenes.goal_mask, bool)[pending] & np.asarray(ok_fn(gq, batch_params))
+  have = smask.any(-1) & gmask.any(-1)
+
+  model, bundle = None, None
+  if any(q.strategy == "feature" for q in todo):
+    model, bundle = ensure_model(task.name, checkpoint, train_arg, log=log)
+  for s in records:
+    rows = [r for r, i in enumerate(pending) if have[r]]
+    if not rows:
+      continue
+    i, j = select_pairs(s, sq[rows], smask[rows], gq[rows], gmask[rows], seed=seed,
+                        scene_ids=[pending[r] for r in rows], model=model)
+    pick = {pending[r]: (int(a), int(b)) for r, a, b in zip(rows, i, j)}
+    for q in todo:
+      if q.strategy == s and q.scene in pick:
+        q.start_index, q.goal_index = pick[q.scene]
+  if "feature" in records and bundle is not None:
+    records["feature"]["checkpoint"] = bundle
+  return Prepared(pending, xml, {i: r for r, i in enumerate(pending)}, batch_params,
+                  sq, gq, smask, gmask)
+
+
 def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
              planner: str = "cbirrt", num_scenes: int = 100,
              time_limit: float = 100.0, out: str | os.PathLike = "results",
@@ -320,43 +385,10 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
     log(f"[bench] {task_name}: all {num} scenes x {len(strategies)} strategies done")
     return records
 
-  pending = sorted({q.scene for q in todo})
-  xml_dir = out / "scenes_xml"
-  xml = {}
-  for i in pending:
-    xml[i] = xml_dir / f"{task_name}_{i}.xml"
-    if not xml[i].exists():
-      if hasattr(scenes, "export_xml"):
-        scenes.export_xml(i, xml[i])
-      else:
-        task.export_xml(xml[i], obstacles=np.asarray(scenes.obstacles[i]))
-
-  # Candidates the planner accepts as start / goal.
-  params = [ptasks.scene_params(task, np.asarray(scenes.obstacles[i])) for i in pending]
-  batch_params = ptasks.stack_params(params)
-  ok_fn = ptasks.candidate_ok(task, fns)
-  sq = np.asarray(scenes.start_q, np.float32)[pending]
-  gq = np.asarray(scenes.goal_q, np.float32)[pending]
-  smask = np.asarray(scenes.start_mask, bool)[pending] & np.asarray(ok_fn(sq, batch_params))
-  gmask = np.asarray(scenes.goal_mask, bool)[pending] & np.asarray(ok_fn(gq, batch_params))
-  row = {i: r for r, i in enumerate(pending)}
-  have = smask.any(-1) & gmask.any(-1)
-
-  model, bundle = None, None
-  if any(q.strategy == "feature" for q in todo):
-    model, bundle = ensure_model(task_name, checkpoint, train_arg, log=log)
-  for s in strategies:
-    rows = [r for r, i in enumerate(pending) if have[r]]
-    if not rows:
-      continue
-    i, j = select_pairs(s, sq[rows], smask[rows], gq[rows], gmask[rows], seed=seed,
-                        scene_ids=[pending[r] for r in rows], model=model)
-    pick = {pending[r]: (int(a), int(b)) for r, a, b in zip(rows, i, j)}
-    for q in todo:
-      if q.strategy == s and q.scene in pick:
-        q.start_index, q.goal_index = pick[q.scene]
-  if "feature" in records and bundle is not None:
-    records["feature"]["checkpoint"] = bundle
+  prep = prepare_queries(task, scenes, todo, records, out, fns, seed=seed,
+                         checkpoint=checkpoint, train_arg=train_arg, log=log)
+  pending, xml, row, batch_params = prep.pending, prep.xml, prep.row, prep.params
+  sq, gq, smask, gmask = prep.start_q, prep.goal_q, prep.start_mask, prep.goal_mask
 
   plannable = [q for q in todo if q.start_index >= 0]
   for q in todo:
@@ -480,9 +512,14 @@ def _fmt(mean, std):
 
 
 def write_tables(out: str | os.PathLike = "results", planner: str = "cbirrt") -> list[pathlib.Path]:
-  """Writes table1.md (Panda), table2.md (Tocabi) and success_rates.png from the records."""
+  """Writes table1.md (Panda), table2.md (Tocabi) and success_rates.png from the records.
+
+  Records of a ``PEER_PLANNERS`` planner in ``out`` (e.g. bench/peers/
+  ompl_rrtconnect.py's "ompl") add its time and success columns to the table.
+  """
   out = pathlib.Path(out)
   recs = _read_records(out, planner)
+  peers = {p: r for p in PEER_PLANNERS if p != planner and (r := _read_records(out, p))}
   written = []
   for name, task_list, title in (
       ("table1.md", PANDA_TASKS, "Table I: Franka Panda"),
@@ -490,43 +527,67 @@ def write_tables(out: str | os.PathLike = "results", planner: str = "cbirrt") ->
     present = [t for t in task_list if t in recs]
     if not present:
       continue
+    cols = [p for p, r in peers.items() if any(t in r for t in present)]
     lines = [f"# {title} — start/goal selection with {planner.upper()} (ours vs paper)", ""]
     for t in present:
-      any_rec = next(iter(recs[t].values()))
-      env, st = any_rec.get("environment", {}), any_rec["settings"]
-      lines.append(
-          f"- `{t}`: device {env.get('device')}, jax {env.get('jax')}, mujoco "
-          f"{env.get('mujoco')}, commit {env.get('git_commit')}; "
-          f"{max(_stats(r)['n'] for r in recs[t].values())} scenes, "
-          f"{st['time_limit']:g} s limit (batch wall clock), tol {st['tol']:g}, "
-          f"margin {st['margin']:g} m, step {st['planner_config']['step']:g} rad; "
-          f"command `{env.get('command')}`")
+      lines.append(_settings_line(t, recs[t], planner))
+      lines += [_settings_line(t, peers[p][t], p) for p in cols if t in peers[p]]
     lines += ["", "Times: mean ± std over successful queries (s; ours: time inside "
               "the batched call, see jaxconn.bench). Paper: CBiRRT, 100 scenes, 100 s, "
-              "RTX 4080. Check: successful paths re-checked with MuJoCo (passed/checked).",
+              "RTX 4080. Check: successful paths re-checked with MuJoCo (passed/checked)."
+              + "".join(f" {PEER_PLANNERS[p]}: bench/peers, same scenes, pairs and limit, "
+                        "one query at a time." for p in cols),
               "",
               "| Task | Method | Time (s) | Success (%) | n | Path length (rad) | Check | "
-              "Paper time (s) | Paper success (%) |",
-              "|---|---|---|---|---|---|---|---|---|"]
+              + "".join(f"{PEER_PLANNERS[p]} time (s) | {PEER_PLANNERS[p]} success (%) | "
+                        for p in cols)
+              + "Paper time (s) | Paper success (%) |",
+              "|---|---|---|---|---|---|---|" + "---|---|" * len(cols) + "---|---|"]
     for t in present:
       for s in STRATEGIES:
         if s not in recs[t]:
           continue
         st = _stats(recs[t][s])
         pm, ps, pr = PAPER_CBIRRT[t][s]
-        extra = f" ({st['no_candidates']} w/o candidates)" if st["no_candidates"] else ""
         length = "-" if not math.isfinite(st["length"]) else f"{st['length']:.2f}"
+        peer_cells = ""
+        for p in cols:
+          pst = _stats(peers[p][t][s]) if s in peers[p].get(t, {}) else None
+          peer_cells += ("- | - | " if pst is None else
+                         f"{_fmt(pst['mean'], pst['std'])} | {_rate(pst)} "
+                         f"(n {pst['n']}, check {pst['check_ok']}/{pst['checked']}) | ")
         lines.append(
             f"| {TASK_NAMES[t]} | {STRATEGY_NAMES[s]} | {_fmt(st['mean'], st['std'])} | "
-            f"{st['rate']:.0f}{extra} | {st['n']} | "
+            f"{_rate(st)} | {st['n']} | "
             f"{length} | "
-            f"{st['check_ok']}/{st['checked']} | {pm:.3f} ± {ps:.3f} | {pr} |")
+            f"{st['check_ok']}/{st['checked']} | {peer_cells}{pm:.3f} ± {ps:.3f} | {pr} |")
     path = out / name
     atomic_write(path, lambda f: f.write("\n".join(lines) + "\n"))
     written.append(path)
   if recs:
     written.append(_bar_chart(out, recs))
   return written
+
+
+def _rate(st: dict) -> str:
+  extra = f" ({st['no_candidates']} w/o candidates)" if st["no_candidates"] else ""
+  return f"{st['rate']:.0f}{extra}"
+
+
+def _settings_line(task: str, task_recs: dict, planner: str) -> str:
+  any_rec = next(iter(task_recs.values()))
+  env, st = any_rec.get("environment", {}), any_rec["settings"]
+  cfg = st["planner_config"]
+  step = (f"step {cfg['step']:g} rad" if "step" in cfg else
+          f"delta {cfg['delta']:g} rad, lambda {cfg['lam']:g}")
+  who = "" if planner == "cbirrt" else f" {PEER_PLANNERS.get(planner, planner)}"
+  versions = "".join(f", {k} {env[k]}" for k in ("ompl",) if k in env)
+  return (f"- `{task}`{who}: device {env.get('device')}, jax {env.get('jax')}, mujoco "
+          f"{env.get('mujoco')}{versions}, commit {env.get('git_commit')}; "
+          f"{max(_stats(r)['n'] for r in task_recs.values())} scenes, "
+          f"{st['time_limit']:g} s limit ({'batch wall clock' if planner == 'cbirrt' else 'per query'}), "
+          f"tol {st['tol']:g}, margin {st['margin']:g} m, {step}; "
+          f"command `{env.get('command')}`")
 
 
 def _bar_chart(out: pathlib.Path, recs) -> pathlib.Path:
@@ -570,15 +631,13 @@ def _csv(text: str, valid: Sequence[str], what: str) -> list[str]:
   return items
 
 
-def main(argv: Sequence[str] | None = None) -> int:
-  p = argparse.ArgumentParser(prog="python -m jaxconn.bench", description=__doc__.split("\n\n")[0],
-                              formatter_class=argparse.RawDescriptionHelpFormatter)
-  p.add_argument("--task", default=",".join(ALL_TASKS), help="comma list of tasks")
+def add_query_args(p: argparse.ArgumentParser, *, task_default: str,
+                   time_help: str) -> argparse.ArgumentParser:
+  """The options that define a benchmark's queries (shared with bench/peers/)."""
+  p.add_argument("--task", default=task_default, help="comma list of tasks")
   p.add_argument("--strategy", default=",".join(STRATEGIES), help="comma list of strategies")
-  p.add_argument("--planner", default="cbirrt", help="cbirrt (latent: not implemented)")
   p.add_argument("--scenes", type=int, default=100, help="scenes per task (first N)")
-  p.add_argument("--time-limit", type=float, default=100.0,
-                 help="seconds per query = wall clock of the batched search")
+  p.add_argument("--time-limit", type=float, default=100.0, help=time_help)
   p.add_argument("--checkpoint", default="runs/{task}",
                  help="run dir or bundle; '{task}' is replaced (default runs/{task})")
   p.add_argument("--train-config-arg", default=None, choices=["quick"],
@@ -586,12 +645,21 @@ def main(argv: Sequence[str] | None = None) -> int:
   p.add_argument("--out", default="results", help="output directory")
   p.add_argument("--scenes-path", default=None,
                  help="scene .npz or folder (default: jaxconn.scenes' packaged files)")
-  p.add_argument("--batch-scenes", type=int, default=0,
-                 help="scenes per batched plan call (0: all in one)")
   p.add_argument("--check", type=int, default=10,
                  help="successful paths per strategy re-checked with MuJoCo")
-  p.add_argument("--capacity", type=int, default=8192, help="tree capacity (nodes)")
   p.add_argument("--seed", type=int, default=0)
+  return p
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+  p = argparse.ArgumentParser(prog="python -m jaxconn.bench", description=__doc__.split("\n\n")[0],
+                              formatter_class=argparse.RawDescriptionHelpFormatter)
+  add_query_args(p, task_default=",".join(ALL_TASKS),
+                 time_help="seconds per query = wall clock of the batched search")
+  p.add_argument("--planner", default="cbirrt", help="cbirrt (latent: not implemented)")
+  p.add_argument("--batch-scenes", type=int, default=0,
+                 help="scenes per batched plan call (0: all in one)")
+  p.add_argument("--capacity", type=int, default=8192, help="tree capacity (nodes)")
   p.add_argument("--tables-only", action="store_true", help="only rewrite the tables")
   p.add_argument("--no-progress", action="store_true")
   args = p.parse_args(argv)

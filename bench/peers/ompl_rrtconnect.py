@@ -1,0 +1,536 @@
+r"""OMPL peer: the benchmark's queries planned by OMPL's constrained RRTConnect.
+
+    python bench/peers/ompl_rrtconnect.py --task fixed_orientation --scenes 10 \
+        --time-limit 60 --out results/cpu_reduced [--strategy random,joint,feature] \
+        [--checkpoint runs/{task}] [--callbacks mujoco|jax] [--measure-callbacks]
+
+Needs the optional extra ``pip install -e ".[peers]"`` (``ompl>=2.0.1``).
+
+Same problems as ``python -m jaxconn.bench``: the task's packaged scenes
+(``jaxconn.bench.load_scenes``), the candidates ``planning.tasks.candidate_ok``
+accepts, the start / goal pair ``jaxconn.bench.select_pairs`` picks with the same
+seed (feature: the ``--checkpoint`` FeatureModel), and the same per-query time
+limit. OMPL plans each query alone (one at a time, one CPU thread) with
+``ProjectedStateSpace`` + ``ConstrainedSpaceInformation`` + ``RRTConnect``:
+
+* constraint: the task's residual and analytic Jacobian (``Task.constraints``,
+  ``jaxconn.constraints``) as an ``ompl.base.Constraint`` subclass; projection
+  to ``DEFAULT_TOL / 2`` in at most 50 Newton steps, as ``planning.tasks.task_fns``;
+* validity: joint limits, the pinned-axis side check and a collision margin of
+  ``DEFAULT_MARGIN`` (MuJoCo pairs with ``pair_margin = margin``: a contact is any
+  pair closer than the margin);
+* edges: the projected geodesic with ``delta = 0.01`` rad between checked states
+  (CBiRRT's ``edge_resolution``), ``lambda = 5`` (CBiRRT's ``lam``); RRTConnect's
+  range is OMPL's default (0.2 x the space's extent) unless ``--range``.
+
+Callbacks: ``--callbacks mujoco`` (default) runs FK / site Jacobians /
+collisions through MuJoCo's C API on the scene's exported MJCF, in float64
+NumPy; ``--callbacks jax`` calls jitted single-configuration JAX functions
+(``Task.residual_and_jacobian``, ``Task.is_valid``). ``--measure-callbacks``
+prints the cost per call of both (the mujoco path is several times cheaper on a
+CPU; see results/cpu_reduced/README.md).
+
+Records: ``jaxconn.bench``'s format under ``<out>/<task>/ompl_<strategy>.json``
+(planner "ompl"), resumable (finished scenes are skipped; settings must
+match). A query's ``time_s`` is OMPL's planning time (its own wall clock, alone
+on the CPU), ``iterations`` the states in both trees, ``steps`` the validity
+checks; the returned path is shortcut (``--simplify`` s, excluded from the time,
+recorded as ``batch.postprocess_s``) and interpolated along the projected
+geodesics to at most ``delta`` between waypoints, then re-checked (``--check``
+paths per strategy) with ``jaxconn.planning.check.PathChecker``. ``write_tables``
+then shows OMPL beside CBiRRT in table1.md / table2.md.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import os
+import pathlib
+import sys
+import time
+import types
+from collections.abc import Callable, Sequence
+
+import numpy as np
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+if str(ROOT) not in sys.path:
+  sys.path.insert(0, str(ROOT))
+# pylint: disable=wrong-import-position
+from jaxconn import bench  # noqa: E402
+
+PLANNER = "ompl"
+
+
+@dataclasses.dataclass(frozen=True)
+class OmplSettings:
+  """OMPL-side settings (recorded as the record's ``planner_config``)."""
+  planner: str = "RRTConnect"
+  space: str = "ProjectedStateSpace"
+  delta: float = 0.01          # geodesic step between checked states (rad)
+  lam: float = 5.0             # geodesic length <= lam * distance; step <= lam * delta
+  range: float = 0.0           # RRTConnect range (0: OMPL's default)
+  project_tol: float = 0.5e-3  # Constraint tolerance (= planning.tasks' project_tol)
+  max_iters: int = 50          # Newton steps of a projection
+  simplify_s: float = 2.0      # shortcutting budget after a solve (0: none)
+  intermediate: bool = True    # RRTConnect keeps the valid geodesic states of an extension
+  callbacks: str = "mujoco"    # 'mujoco' (C API + NumPy) or 'jax' (jitted)
+
+
+# ------------------------------------------------------------- callbacks ---
+
+
+def _skew(v):
+  return np.array([[0.0, -v[2], v[1]], [v[2], 0.0, -v[0]], [-v[1], v[0], 0.0]])
+
+
+def _so3_log(r):
+  v = 0.5 * np.array([r[2, 1] - r[1, 2], r[0, 2] - r[2, 0], r[1, 0] - r[0, 1]])
+  cos = np.clip(0.5 * (np.trace(r) - 1.0), -1.0, 1.0)
+  s2 = v @ v
+  if s2 < 1e-12:
+    return (1.0 + s2 / 6.0) * v
+  s = np.sqrt(s2)
+  return np.arctan2(s, cos) / s * v
+
+
+def _jr_inv(phi):
+  t2 = phi @ phi
+  if t2 < 1e-8:
+    coef = 1.0 / 12.0 + t2 / 720.0
+  else:
+    t = np.sqrt(t2)
+    coef = 1.0 / t2 - (1.0 + np.cos(t)) / (2.0 * t * np.sin(t))
+  k = _skew(phi)
+  return np.eye(3) + 0.5 * k + coef * (k @ k)
+
+
+class MujocoFns:
+  """Residual, Jacobian and validity of one task in one scene, on MuJoCo's C API (float64).
+
+  The constraint mirrors ``Task.constraints`` (``ClosedChain`` / ``AxisUp`` of
+  ``jaxconn.constraints``) from ``mj_kinematics`` + ``mj_jacSite``; validity is
+  ``Task.is_valid``'s: limits, side check (pinned axis z > 0.9) and no MuJoCo
+  contact with ``pair_margin = margin``.
+  """
+
+  def __init__(self, task, scene_xml: str | os.PathLike, margin: float):
+    import mujoco
+    from jaxconn import constraints as cons
+    self._mj = mujoco
+    self.task = task
+    self.model = mujoco.MjModel.from_xml_path(os.fspath(scene_xml))
+    if self.model.npair == 0:
+      raise ValueError(f"{scene_xml}: no explicit collision pairs")
+    self.model.pair_margin[:] = margin
+    self.model.pair_gap[:] = 0.0
+    self.data = mujoco.MjData(self.model)
+    self.n, self.m = task.n, task.m
+    names = [task.model.site(int(i)).name for i in task.tool_sites]
+    self.sites = [self.model.site(name).id for name in names]
+    self.lower = np.asarray(task.lower, np.float64)
+    self.upper = np.asarray(task.upper, np.float64)
+    self.parts = []
+    for c in task.constraints:
+      if isinstance(c, cons.ClosedChain):
+        self.parts.append(("chain", c.frames, np.asarray(c.rel_pos, np.float64),
+                           np.asarray(c.rel_mat, np.float64)))
+      elif isinstance(c, cons.AxisUp):
+        self.parts.append(("axis", c.frame, c.axis, np.asarray(c.offset_mat, np.float64)))
+      else:
+        raise TypeError(f"no MuJoCo version of constraint {type(c).__name__}")
+    self._jacp = np.zeros((len(self.sites), 3, self.model.nv))
+    self._jacr = np.zeros((len(self.sites), 3, self.model.nv))
+    self.calls = {"function": 0, "jacobian": 0, "valid": 0}
+
+  def _fk(self, q):
+    self.data.qpos[:] = q
+    self._mj.mj_kinematics(self.model, self.data)
+    pos = self.data.site_xpos[self.sites]
+    mat = self.data.site_xmat[self.sites].reshape(-1, 3, 3)
+    return pos, mat
+
+  def residual(self, q) -> np.ndarray:
+    self.calls["function"] += 1
+    pos, mat = self._fk(q)
+    return self._residual(pos, mat)
+
+  def _residual(self, pos, mat) -> np.ndarray:
+    out = []
+    for part in self.parts:
+      if part[0] == "chain":
+        _, frames, rel_pos, rel_mat = part
+        r0t = mat[frames[0]].T
+        for i, f in enumerate(frames[1:]):
+          cmt = rel_mat[i].T
+          out += [cmt @ (r0t @ (pos[f] - pos[frames[0]]) - rel_pos[i]),
+                  _so3_log(cmt @ r0t @ mat[f])]
+      else:
+        _, frame, axis, off = part
+        out.append((mat[frame] @ off)[:2, axis])
+    return np.concatenate(out)
+
+  def jacobian(self, q) -> np.ndarray:
+    return self.residual_and_jacobian(q)[1]
+
+  def residual_and_jacobian(self, q) -> tuple[np.ndarray, np.ndarray]:
+    """One FK pass -> (residual (m,), Jacobian (m, n))."""
+    self.calls["jacobian"] += 1
+    mj = self._mj
+    pos, mat = self._fk(q)
+    mj.mj_comPos(self.model, self.data)  # cdof, which mj_jacSite reads
+    for k, s in enumerate(self.sites):
+      mj.mj_jacSite(self.model, self.data, self._jacp[k], self._jacr[k], s)
+    jacp, jacr = self._jacp[:, :, :self.n], self._jacr[:, :, :self.n]
+    rows = []
+    for part in self.parts:
+      if part[0] == "chain":
+        _, frames, _, rel_mat = part
+        ref = frames[0]
+        for i, f in enumerate(frames[1:]):
+          a = rel_mat[i].T @ mat[ref].T
+          rows.append(a @ (jacp[f] - jacp[ref] + _skew(pos[f] - pos[ref]) @ jacr[ref]))
+          rows.append(_jr_inv(_so3_log(a @ mat[f])) @ mat[f].T @ (jacr[f] - jacr[ref]))
+      else:
+        _, frame, axis, off = part
+        rows.append(-(_skew((mat[frame] @ off)[:, axis]) @ jacr[frame])[:2])
+    return self._residual(pos, mat), np.concatenate(rows)
+
+  def valid(self, q) -> bool:
+    self.calls["valid"] += 1
+    if np.any(q < self.lower) or np.any(q > self.upper):
+      return False
+    _, mat = self._fk(q)
+    for part in self.parts:
+      if part[0] == "axis":
+        _, frame, axis, off = part
+        if not (mat[frame] @ off)[2, axis] > 0.9:
+          return False
+    self._mj.mj_collision(self.model, self.data)
+    return self.data.ncon == 0
+
+
+class JaxFns:
+  """The same three callbacks as jitted single-configuration JAX functions (``Task`` methods)."""
+
+  def __init__(self, task, obstacles, margin: float):
+    import jax
+    import jax.numpy as jnp
+    from jaxconn.planning import tasks as ptasks
+    params = ptasks.scene_params(task, np.asarray(obstacles))
+    self.n, self.m = task.n, task.m
+    self._res = jax.jit(lambda q: task.residual(q.astype(jnp.float32)))
+    self._fj = jax.jit(lambda q: task.residual_and_jacobian(q.astype(jnp.float32)))
+    self._valid = jax.jit(lambda q: task.is_valid(q.astype(jnp.float32), params.boxes,
+                                                  params.active, margin))
+    self.calls = {"function": 0, "jacobian": 0, "valid": 0}
+
+  def residual(self, q):
+    self.calls["function"] += 1
+    return np.asarray(self._res(q), np.float64)
+
+  def jacobian(self, q):
+    return self.residual_and_jacobian(q)[1]
+
+  def residual_and_jacobian(self, q):
+    self.calls["jacobian"] += 1
+    f, jac = self._fj(q)
+    return np.asarray(f, np.float64), np.asarray(jac, np.float64)
+
+  def valid(self, q):
+    self.calls["valid"] += 1
+    return bool(self._valid(q))
+
+
+def make_fns(kind: str, task, scene_xml, obstacles, margin: float):
+  if kind == "mujoco":
+    return MujocoFns(task, scene_xml, margin)
+  if kind == "jax":
+    return JaxFns(task, obstacles, margin)
+  raise ValueError(f"unknown callbacks {kind!r}; use mujoco or jax")
+
+
+def measure_callbacks(task, scene_xml, obstacles, margin: float, qs: np.ndarray,
+                      repeats: int = 3) -> dict[str, dict[str, float]]:
+  """-> {kind: {function|jacobian|valid: microseconds per call}} over configurations qs."""
+  out = {}
+  for kind in ("mujoco", "jax"):
+    fns = make_fns(kind, task, scene_xml, obstacles, margin)
+    for q in qs[:2]:  # compile / warm up
+      fns.residual(q), fns.jacobian(q), fns.valid(q)
+    res = {}
+    for name in ("function", "jacobian", "valid"):
+      f = {"function": fns.residual, "jacobian": fns.jacobian, "valid": fns.valid}[name]
+      best = np.inf
+      for _ in range(repeats):
+        t0 = time.perf_counter()
+        for q in qs:
+          f(q)
+        best = min(best, (time.perf_counter() - t0) / len(qs))
+      res[name] = 1e6 * best
+    out[kind] = res
+  return out
+
+
+# ------------------------------------------------------------------ OMPL ---
+
+
+_SEEDED: list[int] = []
+
+
+def _state_array(state, n: int) -> np.ndarray:
+  return np.fromiter((state[i] for i in range(n)), np.float64, n)
+
+
+def plan_query(task, fns, start, goal, time_limit: float, settings: OmplSettings,
+               seed: int | None = None) -> dict:
+  """Plans one query -> {status (cbirrt.Status name), success, time_s, iterations,
+  steps, path (L, n) float64 or (0, n), postprocess_s}."""
+  import ompl.base as ob
+  import ompl.geometric as og
+  import ompl.util as ou
+
+  ou.setLogLevel(ou.LOG_WARN)
+  if seed is not None and not _SEEDED:
+    # OMPL takes one seed per process, before its first sampler: later queries
+    # continue that stream (deterministic for the same query order).
+    ou.RNG.setSeed(int(seed))
+    _SEEDED.append(seed)
+  n, m = task.n, task.m
+  tol2 = settings.project_tol ** 2
+
+  class TaskConstraint(ob.Constraint):
+    def __init__(self):
+      super().__init__(n, m, settings.project_tol)
+      self.setMaxIterations(settings.max_iters)
+
+    def function(self, x, out):
+      out[:] = fns.residual(x)
+
+    def jacobian(self, x, out):
+      out[:, :] = fns.jacobian(x)
+
+    def project(self, x):
+      # OMPL's Constraint::project (Newton with the least-squares step, until
+      # |f| <= tolerance or max_iters), with f and J from one FK pass per step.
+      q = np.array(x, np.float64)
+      for _ in range(settings.max_iters + 1):
+        f, jac = fns.residual_and_jacobian(q)
+        if f @ f <= tol2:
+          x[:] = q
+          return True
+        q -= jac.T @ np.linalg.solve(jac @ jac.T, f)
+      x[:] = q
+      return False
+
+  rv = ob.RealVectorStateSpace(n)
+  bounds = ob.RealVectorBounds(n)
+  for k in range(n):
+    bounds.setLow(k, float(task.lower[k]))
+    bounds.setHigh(k, float(task.upper[k]))
+  rv.setBounds(bounds)
+  constraint = TaskConstraint()
+  css = ob.ProjectedStateSpace(rv, constraint)
+  css.setDelta(settings.delta)
+  css.setLambda(settings.lam)
+  csi = ob.ConstrainedSpaceInformation(css)
+  csi.setStateValidityChecker(lambda s: fns.valid(_state_array(s, n)))
+  ss = og.SimpleSetup(csi)
+  s0, s1 = css.allocState(), css.allocState()
+  s0.copy(np.asarray(start, np.float64).tolist())
+  s1.copy(np.asarray(goal, np.float64).tolist())
+  ss.setStartAndGoalStates(s0, s1)
+  planner = og.RRTConnect(csi, settings.intermediate)
+  if settings.range > 0:
+    planner.setRange(settings.range)
+  ss.setPlanner(planner)
+  ss.setup()
+  checks0 = fns.calls["valid"]
+  status = ss.solve(float(time_limit))
+  time_s = float(ss.getLastPlanComputationTime())
+  steps = fns.calls["valid"] - checks0
+  data = ob.PlannerData(csi)
+  planner.getPlannerData(data)
+  iterations = int(data.numVertices())
+  name = str(status)
+  out = {"time_s": None, "iterations": iterations, "steps": steps,
+         "path": np.zeros((0, n)), "postprocess_s": 0.0, "ompl_status": name}
+  if name != "Exact solution":
+    out.update(success=False, status="INVALID" if "Invalid" in name else "TIMEOUT")
+    return out
+  t0 = time.perf_counter()
+  if settings.simplify_s > 0:
+    ss.simplifySolution(settings.simplify_s)
+  path = ss.getSolutionPath()
+  path.interpolate()
+  q = np.stack([_state_array(s, n) for s in path.getStates()])
+  # the exact chosen endpoints (OMPL stores them in float64 copies of the same values)
+  q[0], q[-1] = start, goal
+  out.update(success=True, status="SOLVED", time_s=time_s, path=q,
+             postprocess_s=time.perf_counter() - t0)
+  return out
+
+
+# ------------------------------------------------------------- benchmark ---
+
+
+def _as_result(r: dict) -> types.SimpleNamespace:
+  """One plan_query result in the shape jaxconn.bench._store reads (a batch of 1)."""
+  from jaxconn.planning import cbirrt
+  path = r["path"]
+  length = (np.linalg.norm(np.diff(path, axis=0), axis=-1).sum() if r["success"]
+            else np.nan)
+  return types.SimpleNamespace(
+      paths=[path], success=np.array([r["success"]]),
+      status=np.array([int(cbirrt.Status[r["status"]])]),
+      time_s=np.array([np.nan if r["time_s"] is None else r["time_s"]]),
+      iterations=np.array([r["iterations"]]), steps=np.array([r["steps"]]),
+      path_length=np.array([length]))
+
+
+def run_task(task_name: str, *, strategies: Sequence[str] = bench.STRATEGIES,
+             num_scenes: int = 100, time_limit: float = 100.0,
+             out: str | os.PathLike = "results", checkpoint: str = "runs/{task}",
+             train_arg: str | None = None, scenes=None, seed: int = 0, check: int = 10,
+             settings: OmplSettings = OmplSettings(), scenes_path: str | None = None,
+             plan_fn: Callable | None = None, log=print) -> dict[str, dict]:
+  """Runs (or resumes) one task's OMPL queries; -> {strategy: record}.
+
+  ``plan_fn`` overrides ``plan_query`` (same signature; tests).
+  """
+  for s in strategies:
+    if s not in bench.STRATEGIES:
+      raise ValueError(f"unknown strategy {s!r}; use one of {bench.STRATEGIES}")
+  from jaxconn import tasks
+  from jaxconn.planning import check as check_lib
+  from jaxconn.planning import tasks as ptasks
+
+  out = pathlib.Path(out)
+  task = tasks.get_task(task_name)
+  if scenes is None:
+    scenes = bench.load_scenes(task_name, scenes_path)
+  num = min(int(num_scenes), len(scenes.obstacles))
+  rec_settings = {"time_limit": float(time_limit), "seed": int(seed),
+                  "tol": ptasks.DEFAULT_TOL, "margin": ptasks.DEFAULT_MARGIN,
+                  "planner_config": dataclasses.asdict(settings)}
+  env = bench.environment()
+  env["command"] = " ".join(["python bench/peers/ompl_rrtconnect.py"] + sys.argv[1:]) \
+      if sys.argv and sys.argv[0].endswith("ompl_rrtconnect.py") else env["command"]
+  env.update(_ompl_versions())
+  records = {s: bench.load_record(bench.record_path(out, task_name, PLANNER, s), rec_settings,
+                                  {"task": task_name, "planner": PLANNER, "strategy": s})
+             for s in strategies}
+  todo = [bench.Query(i, s) for i in range(num) for s in strategies
+          if str(i) not in records[s]["queries"]]
+  if not todo:
+    log(f"[ompl] {task_name}: all {num} scenes x {len(strategies)} strategies done")
+    return records
+  # The same scene files, candidate filter and pairs as jaxconn.bench.run_task.
+  prep = bench.prepare_queries(task, scenes, todo, records, out, ptasks.task_fns(task),
+                               seed=seed, checkpoint=checkpoint, train_arg=train_arg, log=log)
+  xml, row, sq, gq = prep.xml, prep.row, prep.start_q, prep.goal_q
+  smask, gmask = prep.start_mask, prep.goal_mask
+
+  plan_fn = plan_fn or plan_query
+  done, starts, goals = [], [], []
+  for k, q in enumerate(todo):
+    r = row[q.scene]
+    counts = (smask[r].sum(), gmask[r].sum())
+    if q.start_index < 0:  # no candidate the planner accepts: a failure
+      bench._store(records[q.strategy], q, task_name, scenes, xml[q.scene], out, None,
+                   *counts, None, None)
+    else:
+      start, goal = sq[r, q.start_index], gq[r, q.goal_index]
+      fns = make_fns(settings.callbacks, task, xml[q.scene], scenes.obstacles[q.scene],
+                     ptasks.DEFAULT_MARGIN)
+      res = plan_fn(task, fns, start, goal, float(time_limit), settings,
+                    seed=seed + 1)
+      info = {"queries": 1, "elapsed_s": res["time_s"] if res["success"] else float(time_limit),
+              "postprocess_s": float(res["postprocess_s"])}
+      bench._store(records[q.strategy], q, task_name, scenes, xml[q.scene], out,
+                   (_as_result(res), 0, info), *counts, start, goal)
+      records[q.strategy]["queries"][str(q.scene)]["ompl_status"] = res["ompl_status"]
+      done.append(q)
+      starts.append(start)
+      goals.append(goal)
+      log(f"[ompl] {task_name} {q.strategy} scene {q.scene} ({k + 1}/{len(todo)}): "
+          f"{res['status']}" + (f" in {res['time_s']:.2f} s" if res["success"] else "")
+          + f", {res['iterations']} states, {res['steps']} checks")
+    if check and done and (k == len(todo) - 1):
+      bench._check_sample(records, done, task, out, check, seed, check_lib, starts, goals)
+    records[q.strategy]["environment"] = env
+    bench._write_json(bench.record_path(out, task_name, PLANNER, q.strategy),
+                      records[q.strategy])
+  for s in strategies:
+    records[s]["environment"] = env
+    bench._write_json(bench.record_path(out, task_name, PLANNER, s), records[s])
+  return records
+
+
+def _ompl_versions() -> dict[str, str]:
+  from importlib import metadata
+  try:
+    return {"ompl": metadata.version("ompl")}
+  except metadata.PackageNotFoundError:
+    return {"ompl": "unknown"}
+
+
+# ------------------------------------------------------------------- CLI ---
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+  p = argparse.ArgumentParser(prog="python bench/peers/ompl_rrtconnect.py",
+                              description=__doc__.split("\n\n")[0],
+                              formatter_class=argparse.RawDescriptionHelpFormatter)
+  bench.add_query_args(p, task_default="fixed_orientation", time_help="seconds per query")
+  p.add_argument("--callbacks", default="mujoco", choices=["mujoco", "jax"])
+  p.add_argument("--range", type=float, default=0.0, help="RRTConnect range (0: default)")
+  p.add_argument("--delta", type=float, default=0.01,
+                 help="geodesic step between checked states (rad)")
+  p.add_argument("--simplify", type=float, default=2.0, help="shortcutting seconds (0: none)")
+  p.add_argument("--measure-callbacks", action="store_true",
+                 help="print the cost per callback call (mujoco vs jax) and exit")
+  args = p.parse_args(argv)
+  tasks_ = bench._csv(args.task, bench.ALL_TASKS, "task")
+  strategies = bench._csv(args.strategy, bench.STRATEGIES, "strategy")
+  settings = OmplSettings(delta=args.delta, range=args.range, simplify_s=args.simplify, callbacks=args.callbacks)
+  if args.measure_callbacks:
+    _print_callback_costs(tasks_, args.out)
+    return 0
+  for t in tasks_:
+    try:
+      run_task(t, strategies=strategies, num_scenes=args.scenes, time_limit=args.time_limit,
+               out=args.out, checkpoint=args.checkpoint, train_arg=args.train_config_arg,
+               seed=args.seed, check=args.check, settings=settings,
+               scenes_path=args.scenes_path)
+    except bench.BenchError as e:
+      raise SystemExit(f"ompl_rrtconnect: {e}") from e
+  for path in bench.write_tables(args.out):
+    print(f"[ompl] wrote {path}")
+  return 0
+
+
+def _print_callback_costs(task_names, out):
+  import tempfile
+
+  import jax
+  from jaxconn import tasks
+  from jaxconn.planning import tasks as ptasks
+  for name in task_names:
+    task = tasks.get_task(name)
+    scenes = bench.load_scenes(name)
+    with tempfile.TemporaryDirectory() as tmp:
+      xml = task.export_xml(pathlib.Path(tmp) / "scene.xml", obstacles=scenes.obstacles[0])
+      q = np.asarray(jax.vmap(lambda x: task.project(x, tol=1e-4)[0])(
+          task.random_q(jax.random.PRNGKey(0), (200,))), np.float64)
+      cost = measure_callbacks(task, xml, scenes.obstacles[0], ptasks.DEFAULT_MARGIN, q)
+    for kind, c in cost.items():
+      print(f"{name} {kind:6s} " + "  ".join(f"{k} {v:.1f} us" for k, v in c.items()))
+
+
+if __name__ == "__main__":
+  code = main()
+  sys.stdout.flush()
+  sys.stderr.flush()
+  os._exit(code)  # skip nanobind's interpreter-exit leak report for OMPL's objects
