@@ -22,6 +22,7 @@ import tempfile
 import time
 
 import jax
+import jax.numpy as jnp
 import numpy as np
 
 # bench/train.py's helpers; importing it also puts the repo root on sys.path.
@@ -93,12 +94,59 @@ def bench(fm: FeatureModel, repeats: int) -> dict:
   return out
 
 
+def encoder_flops(fm: FeatureModel) -> int:
+  """Multiply-add FLOPs (2 per MAC) of one encoder pass: the Dense kernels of phi."""
+  kernels = [np.shape(v) for path, v in jax.tree_util.tree_leaves_with_path(
+      fm.variables["params"]) if "encoder" in jax.tree_util.keystr(path)
+             and jax.tree_util.keystr(path).endswith("['kernel']")]
+  return int(sum(2 * a * b for a, b in kernels))
+
+
+def matmul_rate(size: int = 1024, repeats: int = 10) -> float:
+  """FLOP/s of a jitted float32 (size x size) @ (size x size) on the default device.
+
+  The attainable compute rate of this host / device, measured in the same run: the
+  floor for the encoder (a chain of small matmuls) is its FLOPs at this rate.
+  """
+  a = jax.random.normal(jax.random.key(1), (size, size), jnp.float32)
+  f = jax.jit(lambda x: x @ x)
+  f(a).block_until_ready()
+  t0 = time.perf_counter()
+  for _ in range(repeats):
+    out = f(a)
+  out.block_until_ready()
+  return 2 * size ** 3 * repeats / (time.perf_counter() - t0)
+
+
+def add_compute_bound(result: dict, fm: FeatureModel) -> None:
+  """Adds achieved FLOP/s per case and the floor at the measured matmul rate."""
+  flops, rate = encoder_flops(fm), matmul_rate()
+  result["encoder_flops_per_config"], result["matmul_flops_per_s"] = flops, rate
+  for name, case in result["cases"].items():
+    if "joint" in name:
+      continue  # no encoder pass
+    work = flops * case["num_configs"]
+    case["achieved_flops_per_s"] = work / (1e-3 * case["median_ms"])
+    case["floor_ms"] = 1e3 * work / rate
+    case["fraction_of_matmul_rate"] = case["achieved_flops_per_s"] / rate
+
+
 def _markdown(result: dict, env: dict) -> str:
   c = result["cases"]
   rows = "\n".join(
       f"| `{k}` | {v['median_ms']:.3f} | {v['p10_ms']:.3f} | "
       f"{v['p90_ms']:.3f} | {v['ms_per_config']:.5f} |" for k, v in c.items())
   sel = c["select_pair_100x100_feature"]["median_ms"]
+  bound = ""
+  if "matmul_flops_per_s" in result:
+    cs = c["select_pair_100x100_feature"]
+    big = c["embed_10k"]
+    bound = f"""- Limit: compute. The encoder costs {result['encoder_flops_per_config']:,} FLOPs per
+  configuration; a jitted 1024^3 float32 matmul runs at {result['matmul_flops_per_s'] / 1e9:.1f} GFLOP/s
+  here, which puts the 200-configuration select_pair floor at {cs['floor_ms']:.3f} ms; measured
+  {sel:.3f} ms = {cs['fraction_of_matmul_rate']:.0%} of that rate (small 256-wide matmuls, dispatch,
+  validation and transfers included); embed_10k reaches {big['fraction_of_matmul_rate']:.0%}.
+"""
   return f"""# Query latency ({env['platform']})
 
 Command: `{env['command']}`, {env['date']}.
@@ -120,7 +168,7 @@ out (validation, transfers and dispatch included), after warm-up.
   paper's {PAPER_EMBED_MS} ms (RTX 4080 workstation, framework unknown).
 - select_pair, 100 x 100 candidates: {sel:.3f} ms vs the < {SELECT_TARGET_MS} ms
   CPU target: {"met" if sel < SELECT_TARGET_MS else "NOT met"}.
-"""
+{bound}"""
 
 
 def main():
@@ -138,6 +186,7 @@ def main():
             "load_s": load_s, "cases": bench(fm, args.repeats),
             "paper_embed_ms": PAPER_EMBED_MS,
             "select_target_ms": SELECT_TARGET_MS, "environment": env}
+  add_compute_bound(result, fm)
   print(json.dumps(result, indent=2))
   if not args.no_write:
     for path in write_results(f"query_{env['platform']}", result,
