@@ -581,13 +581,15 @@ def _settings_line(task: str, task_recs: dict, planner: str) -> str:
   step = (f"step {cfg['step']:g} rad" if "step" in cfg else
           f"delta {cfg['delta']:g} rad, lambda {cfg['lam']:g}")
   who = "" if planner == "cbirrt" else f" {PEER_PLANNERS.get(planner, planner)}"
+  commands = " + ".join(f"`{c}`" for c in dict.fromkeys(
+      r.get("environment", {}).get("command") for r in task_recs.values()))
   versions = "".join(f", {k} {env[k]}" for k in ("ompl",) if k in env)
   return (f"- `{task}`{who}: device {env.get('device')}, jax {env.get('jax')}, mujoco "
           f"{env.get('mujoco')}{versions}, commit {env.get('git_commit')}; "
           f"{max(_stats(r)['n'] for r in task_recs.values())} scenes, "
           f"{st['time_limit']:g} s limit ({'batch wall clock' if planner == 'cbirrt' else 'per query'}), "
           f"tol {st['tol']:g}, margin {st['margin']:g} m, {step}; "
-          f"command `{env.get('command')}`")
+          f"command {commands}")
 
 
 def _bar_chart(out: pathlib.Path, recs) -> pathlib.Path:

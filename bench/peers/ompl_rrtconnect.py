@@ -253,15 +253,18 @@ def make_fns(kind: str, task, scene_xml, obstacles, margin: float):
 
 def measure_callbacks(task, scene_xml, obstacles, margin: float, qs: np.ndarray,
                       repeats: int = 3) -> dict[str, dict[str, float]]:
-  """-> {kind: {function|jacobian|valid: microseconds per call}} over configurations qs."""
+  """-> {kind: {function|function+jacobian|valid: microseconds per call}} over configurations qs.
+
+  function+jacobian is one fused call (one FK pass), what the Newton projection calls.
+  """
   out = {}
   for kind in ("mujoco", "jax"):
     fns = make_fns(kind, task, scene_xml, obstacles, margin)
     for q in qs[:2]:  # compile / warm up
-      fns.residual(q), fns.jacobian(q), fns.valid(q)
+      fns.residual(q), fns.residual_and_jacobian(q), fns.valid(q)
     res = {}
-    for name in ("function", "jacobian", "valid"):
-      f = {"function": fns.residual, "jacobian": fns.jacobian, "valid": fns.valid}[name]
+    for name, f in (("function", fns.residual), ("function+jacobian", fns.residual_and_jacobian),
+                    ("valid", fns.valid)):
       best = np.inf
       for _ in range(repeats):
         t0 = time.perf_counter()
