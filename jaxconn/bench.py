@@ -524,13 +524,14 @@ def write_tables(out: str | os.PathLike = "results", planner: str = "cbirrt") ->
   for name, task_list, title in (
       ("table1.md", PANDA_TASKS, "Table I: Franka Panda"),
       ("table2.md", TOCABI_TASKS, "Table II: Tocabi")):
-    present = [t for t in task_list if t in recs]
+    # tasks with our records, then (CBiRRT cells empty) tasks only a peer ran
+    present = [t for t in task_list if t in recs or (recs and any(t in r for r in peers.values()))]
     if not present:
       continue
     cols = [p for p, r in peers.items() if any(t in r for t in present)]
     lines = [f"# {title} — start/goal selection with {planner.upper()} (ours vs paper)", ""]
     for t in present:
-      lines.append(_settings_line(t, recs[t], planner))
+      lines += [_settings_line(t, recs[t], planner)] if t in recs else []
       lines += [_settings_line(t, peers[p][t], p) for p in cols if t in peers[p]]
     lines += ["", "Times: mean ± std over successful queries (s; ours: time inside "
               "the batched call, see jaxconn.bench). Paper: CBiRRT, 100 scenes, 100 s, "
@@ -545,22 +546,24 @@ def write_tables(out: str | os.PathLike = "results", planner: str = "cbirrt") ->
               "|---|---|---|---|---|---|---|" + "---|---|" * len(cols) + "---|---|"]
     for t in present:
       for s in STRATEGIES:
-        if s not in recs[t]:
+        if not (s in recs.get(t, {}) or any(s in peers[p].get(t, {}) for p in cols)):
           continue
-        st = _stats(recs[t][s])
         pm, ps, pr = PAPER_CBIRRT[t][s]
-        length = "-" if not math.isfinite(st["length"]) else f"{st['length']:.2f}"
+        if s in recs.get(t, {}):
+          st = _stats(recs[t][s])
+          length = "-" if not math.isfinite(st["length"]) else f"{st['length']:.2f}"
+          ours = (f"{_fmt(st['mean'], st['std'])} | {_rate(st)} | {st['n']} | {length} | "
+                  f"{st['check_ok']}/{st['checked']} | ")
+        else:
+          ours = "- | - | - | - | - | "
         peer_cells = ""
         for p in cols:
           pst = _stats(peers[p][t][s]) if s in peers[p].get(t, {}) else None
           peer_cells += ("- | - | " if pst is None else
                          f"{_fmt(pst['mean'], pst['std'])} | {_rate(pst)} "
                          f"(n {pst['n']}, check {pst['check_ok']}/{pst['checked']}) | ")
-        lines.append(
-            f"| {TASK_NAMES[t]} | {STRATEGY_NAMES[s]} | {_fmt(st['mean'], st['std'])} | "
-            f"{_rate(st)} | {st['n']} | "
-            f"{length} | "
-            f"{st['check_ok']}/{st['checked']} | {peer_cells}{pm:.3f} ± {ps:.3f} | {pr} |")
+        lines.append(f"| {TASK_NAMES[t]} | {STRATEGY_NAMES[s]} | {ours}{peer_cells}"
+                     f"{pm:.3f} ± {ps:.3f} | {pr} |")
     path = out / name
     atomic_write(path, lambda f: f.write("\n".join(lines) + "\n"))
     written.append(path)

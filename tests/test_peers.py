@@ -120,6 +120,8 @@ def test_records_resume_and_tables(tmp_path):
   for e in cb["queries"].values():
     e.update(success=False, status="TIMEOUT", time_s=None, check=None)
   bench._write_json(bench.record_path(tmp_path, "fixed_orientation", "cbirrt", "random"), cb)
+  only_peer = {**json.loads(path.read_text()), "task": "dual"}  # a task only OMPL ran
+  bench._write_json(bench.record_path(tmp_path, "dual", "ompl", "random"), only_peer)
   bench.write_tables(tmp_path)
   text = (tmp_path / "table1.md").read_text()
   assert "| OMPL time (s) | OMPL success (%) |" in text
@@ -129,6 +131,9 @@ def test_records_resume_and_tables(tmp_path):
   assert cells[7] == "1.500 ± 0.000" and cells[8] == "100 (n 2, check 0/2)"  # OMPL
   assert cells[9:] == ["6.599 ± 11.533", "92"]                     # paper
   assert "`fixed_orientation` OMPL: " in text and "delta 0.01 rad" in text
+  assert ("| Dual Manipulation | Random | - | - | - | - | - | 1.500 ± 0.000 | "
+          "100 (n 2, check 0/2) | 37.403 ± 34.414 | 31 |") in text
+  (tmp_path / "dual" / "ompl_random.json").unlink()
   # without peer records the layout is the CBiRRT-only one
   (tmp_path / "fixed_orientation" / "ompl_random.json").unlink()
   (tmp_path / "fixed_orientation" / "ompl_joint.json").unlink()
