@@ -15,28 +15,32 @@ limit. OMPL plans each query alone (one at a time, one CPU thread) with
 
 * constraint: the task's residual and analytic Jacobian (``Task.constraints``,
   ``jaxconn.constraints``) as an ``ompl.base.Constraint`` subclass; projection
-  to ``DEFAULT_TOL / 2`` in at most 50 Newton steps, as ``planning.tasks.task_fns``;
+  to ``DEFAULT_TOL / 2`` in at most 50 Newton steps, as ``planning.tasks.task_fns``
+  (``project`` overridden in Python: one FK pass per Newton step);
 * validity: joint limits, the pinned-axis side check and a collision margin of
   ``DEFAULT_MARGIN`` (MuJoCo pairs with ``pair_margin = margin``: a contact is any
   pair closer than the margin);
 * edges: the projected geodesic with ``delta = 0.01`` rad between checked states
   (CBiRRT's ``edge_resolution``), ``lambda = 5`` (CBiRRT's ``lam``); RRTConnect's
-  range is OMPL's default (0.2 x the space's extent) unless ``--range``.
+  range is OMPL's default (0.2 x the space's extent) unless ``--range``; the
+  valid states of an extension join the tree (``addIntermediateStates``).
+  OMPL takes one RNG seed per process (``--seed`` + 1), so a run is repeatable
+  for the same query order.
 
 Callbacks: ``--callbacks mujoco`` (default) runs FK / site Jacobians /
 collisions through MuJoCo's C API on the scene's exported MJCF, in float64
 NumPy; ``--callbacks jax`` calls jitted single-configuration JAX functions
 (``Task.residual_and_jacobian``, ``Task.is_valid``). ``--measure-callbacks``
-prints the cost per call of both (the mujoco path is several times cheaper on a
-CPU; see results/cpu_reduced/README.md).
+prints the cost per call of both (on the 2-core CPU the mujoco path is 2.5-4x
+cheaper for the constraint, 16-80x for validity; results/cpu_reduced/README.md).
 
 Records: ``jaxconn.bench``'s format under ``<out>/<task>/ompl_<strategy>.json``
 (planner "ompl"), resumable (finished scenes are skipped; settings must
-match). A query's ``time_s`` is OMPL's planning time (its own wall clock, alone
-on the CPU), ``iterations`` the states in both trees, ``steps`` the validity
+match). A query's ``time_s`` is OMPL's planning time (its own wall clock, one
+query at a time, not a share of a batch), ``iterations`` the states in both trees, ``steps`` the validity
 checks; the returned path is shortcut (``--simplify`` s, excluded from the time,
 recorded as ``batch.postprocess_s``) and interpolated along the projected
-geodesics to at most ``delta`` between waypoints, then re-checked (``--check``
+geodesics to about ``delta`` between waypoints, then re-checked (``--check``
 paths per strategy) with ``jaxconn.planning.check.PathChecker``. ``write_tables``
 then shows OMPL beside CBiRRT in table1.md / table2.md.
 """
