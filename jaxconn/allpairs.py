@@ -375,7 +375,9 @@ def run(task_name: str, *, num_scenes: int = 10, time_limit: float = 10.0,
   if not any(e["num_pairs"] for k, e in rec["scenes"].items() if int(k) < num):
     raise AllPairsError(f"{task_name}: none of the first {num} scenes has a start and a goal "
                         "candidate that pass the planner's check: nothing to study")
-  return _finish(rec, fm, bundle, sq, gq, num, seed, bins, bin_mode, env, path)
+  # The environment is the one of the last planning run (a resume that plans nothing keeps it).
+  return _finish(rec, fm, bundle, sq, gq, num, seed, bins, bin_mode,
+                 rec.get("environment", env), path)
 
 
 def _entry(s: _Scene, res, sl: slice | None, info: dict | None) -> dict:
@@ -430,7 +432,8 @@ def summarize(entries: Sequence[dict], bins: int = 10, bin_mode: str = "count") 
   d = {m: [np.asarray(e[f"{m}_distance"], np.float64).ravel() for e in entries]
        for m in METRICS}
   labels = np.concatenate(y) if y else np.zeros(0, bool)
-  out = {"scenes": len(entries), "pairs": int(labels.size), "connected": int(labels.sum()),
+  out = {"scenes": len(entries), "scene_ids": [e["scene"] for e in entries],
+         "pairs": int(labels.size), "connected": int(labels.sum()),
          "connection_rate": float(labels.mean()) if labels.size else None,
          "scenes_any_connected": int(sum(v.any() for v in y)),
          "scenes_both_classes": int(sum(v.any() and not v.all() for v in y)),
@@ -485,7 +488,7 @@ def write_report(rec: dict, out: str | os.PathLike) -> list[pathlib.Path]:
       f"commit {env.get('git_commit')}; command `{env.get('command')}`",
       f"- {sm['scenes']} scenes, at most {st['max_candidates'] or 'all'} candidates per side, "
       f"{sm['pairs']} pairs; limit {st['time_limit']:g} s (batch wall clock, "
-      f"{st['batch_scenes'] or 'all'} scenes per batch), max_iters {st['max_iters']}; "
+      f"scenes per batch: {st['batch_scenes'] or 'all'}), max_iters {st['max_iters']}; "
       f"model `{rec.get('checkpoint')}`",
       f"- observed connected: {sm['connected']} / {sm['pairs']} pairs "
       f"({_num(sm['connection_rate'], '{:.1%}')}); scenes with a connected pair "
@@ -511,9 +514,24 @@ def write_report(rec: dict, out: str | os.PathLike) -> list[pathlib.Path]:
   for b in sm["calibration"]["bins"]:
     lines.append(f"| {b['lo']:.3f}-{b['hi']:.3f} | {b['count']} | {_num(b['mean_p'])} | "
                  f"{_num(b['rate'])} |")
+  lines += ["", "Per scene (AUC '-' where the scene has one class only; top-1: 1 = the pick "
+            "was observed connected):", "",
+            "| scene | pairs | connected | AUC feature | AUC joint | top-1 random / joint / "
+            "feature |", "|---|---|---|---|---|---|"]
+  for e in _summarized(rec):
+    y = np.asarray(e["connected"], bool)
+    aucs = [auc(-np.asarray(e[f"{m}_distance"], float), y) for m in METRICS]
+    picks = " / ".join(str(int(e["top1"][s]["connected"])) for s in bench.STRATEGIES)
+    lines.append(f"| {e['scene']} | {e['num_pairs']} | {int(y.sum())} | {_num(aucs[0])} | "
+                 f"{_num(aucs[1])} | {picks} |")
   md = record_path(out, task, "md")
   atomic_write(md, lambda f: f.write("\n".join(lines) + "\n"))
   return [md, _plot(rec, record_path(out, task, "png"))]
+
+
+def _summarized(rec: dict) -> list[dict]:
+  """The record's entries that its summary covers."""
+  return [rec["scenes"][str(i)] for i in rec["summary"]["scene_ids"]]
 
 
 def _plot(rec: dict, path: pathlib.Path) -> pathlib.Path:
@@ -532,11 +550,16 @@ def _plot(rec: dict, path: pathlib.Path) -> pathlib.Path:
                 label=f"{sm['calibration']['mode']} bins (ECE {_num(sm['calibration']['ece'])})")
     for xi, yi, c in zip(x, yv, n):
       ax.annotate(str(c), (xi, yi), textcoords="offset points", xytext=(3, 5), fontsize=7)
-  ax.set(xlim=(0, 1), ylim=(-0.02, 1.02), xlabel="predicted P = exp(-feature distance)",
-         ylabel="observed connection rate", title="calibration (labels: pairs per bin)")
+  # Both axes end a little above the largest P or rate seen (a small model's P and a short
+  # limit's rates can all be < 0.1), so the diagonal stays at 45 degrees.
+  top = max([b["hi"] for b in full] + [b["rate"] for b in full], default=1.0)
+  lim = min(1.0, max(0.1, 1.25 * top))
+  ax.set(xlim=(0, lim), ylim=(-0.02 * lim, lim), aspect="equal",
+         xlabel="predicted P = exp(-feature distance)", ylabel="observed connection rate",
+         title="calibration (labels: pairs per bin)")
   ax.legend(fontsize=7, loc="upper left")
   ax2.plot([0, 1], [0, 1], "k:", lw=0.8)
-  entries = [e for e in rec["scenes"].values() if e["num_pairs"]]
+  entries = _summarized(rec)
   y = np.concatenate([np.asarray(e["connected"], bool).ravel() for e in entries])
   if y.any() and not y.all():
     for m, color in (("feature", "tab:orange"), ("joint", "tab:blue")):

@@ -187,14 +187,18 @@ def test_end_to_end_with_fake_planner_and_resume(tmp_path, bundle_dir):
   assert on_disk["summary"] == json.loads(json.dumps(sm)) and on_disk["environment"]["device"]
   written = allpairs.write_report(on_disk, tmp_path)
   assert [p.suffix for p in written] == [".md", ".png"] and all(p.stat().st_size for p in written)
-  assert "| Joint-Space (-joint distance) | 1.000 |" in written[0].read_text()
+  md = written[0].read_text()
+  assert "| Joint-Space (-joint distance) | 1.000 |" in md
+  e0 = rec["scenes"]["0"]
+  assert f"| 0 | 9 | {int(np.sum(e0['connected']))} |" in md and sm["scene_ids"] == [0, 1, 2]
   assert not list(tmp_path.glob("*.tmp"))
 
   # Resume: nothing left to plan; other settings are refused.
   def no_plan(*a, **k):
     raise AssertionError("planned again")
-  again = allpairs.run(TASK, plan_fn=no_plan, **kw)
+  again = allpairs.run(TASK, plan_fn=no_plan, command="resumed", **kw)
   assert again["summary"] == rec["summary"]
+  assert again["environment"]["command"] != "resumed"  # the planning run's environment stays
   with pytest.raises(allpairs.AllPairsError, match="other settings"):
     allpairs.run(TASK, plan_fn=no_plan, **{**kw, "time_limit": 5.0})
 
