@@ -46,14 +46,6 @@ def matvec3(a: jax.Array, v) -> jax.Array:
   return jnp.sum(a * v[..., None, :], axis=-1)
 
 
-def _axis_rotation(axis: np.ndarray, angle: jax.Array) -> jax.Array:
-  """Rotation (3, 3) by `angle` about the constant unit `axis` (Rodrigues)."""
-  k = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
-  aat = np.outer(axis, axis)
-  c, s = jnp.cos(angle), jnp.sin(angle)
-  return c * np.eye(3) + s * k + (1 - c) * aat
-
-
 @dataclasses.dataclass(frozen=True, eq=False)
 class Chain:
   """Host-side (NumPy) description of a revolute kinematic tree; shapes per field.
@@ -111,23 +103,99 @@ class Chain:
         geom_mat=quat_to_mat_np(g("geom_quat")), ancestors=anc)
 
 
+# --- The walk, written entry by entry ------------------------------------------------------
+# A 3x3 rotation is a list of 9 entries and a vector a list of 3; an entry is either a Python
+# float (a model constant: body offsets, joint axes) or a scalar jax array. Products with the
+# constants 0 and +-1, which make up most of a robot model's offsets and axes, are skipped at
+# trace time. Under `vmap` every entry becomes one (B,) array and every operation an elementwise
+# loop over the batch, which XLA vectorises well; the (..., 3, 3) broadcasts and size-3
+# reductions of a matrix formulation vectorise poorly on a CPU (bench/kinematics.py: about 8x
+# slower for the two-arm tasks). Each jointed body's 12 entries are stacked into one array
+# behind an optimisation barrier before its children read them: without that materialisation
+# point XLA fuses (duplicates) the ancestors' chains, sines included, into every consumer, and
+# the walk runs 6-7x slower.
+
+
+def _snap(x) -> float:
+  """A model constant as a Python float, with round-off around 0 and +-1 removed."""
+  x = float(x)
+  for v in (0.0, 1.0, -1.0):
+    if abs(x - v) < 1e-12:
+      return v
+  return x
+
+
+def _mul(a, b):
+  if isinstance(a, float) and isinstance(b, float):
+    return a * b
+  if isinstance(b, float):
+    a, b = b, a
+  if isinstance(a, float):
+    if a == 0.0:
+      return 0.0
+    if a == 1.0:
+      return b
+    if a == -1.0:
+      return -b
+  return a * b
+
+
+def _add(*terms):
+  acc = 0.0
+  for t in terms:
+    if isinstance(t, float) and t == 0.0:
+      continue
+    acc = t if isinstance(acc, float) and acc == 0.0 else acc + t
+  return acc
+
+
+def _mm(a: list, b: list) -> list:
+  return [_add(*[_mul(a[3 * i + k], b[3 * k + j]) for k in range(3)])
+          for i in range(3) for j in range(3)]
+
+
+def _mv(a: list, v: list) -> list:
+  return [_add(*[_mul(a[3 * i + k], v[k]) for k in range(3)]) for i in range(3)]
+
+
+def _consts(x) -> list:
+  return [_snap(v) for v in np.asarray(x, np.float64).reshape(-1)]
+
+
+def _hinge(axis: np.ndarray, c, s) -> list:
+  """Entries of the rotation by angle (cos c, sin s) about the constant unit `axis`."""
+  k = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
+  aat = np.outer(axis, axis)
+  return [_add(_mul(_snap(np.eye(3)[i, j] - aat[i, j]), c), _mul(_snap(k[i, j]), s),
+               _snap(aat[i, j])) for i in range(3) for j in range(3)]
+
+
 def fk(chain: Chain, q: jax.Array) -> tuple[jax.Array, jax.Array]:
   """Body frames for one configuration. q (nq,) -> xpos (nbody, 3), xmat (nbody, 3, 3)."""
   dtype = q.dtype
-  xpos = [jnp.zeros(3, dtype)]
-  xmat = [jnp.eye(3, dtype=dtype)]
+  cos, sin = jnp.cos(q), jnp.sin(q)
+  entry = lambda v: jnp.asarray(v, dtype)  # noqa: E731
+  pos, mat = [[0.0] * 3], [_consts(np.eye(3))]
+  rows = [jnp.asarray(np.concatenate([np.zeros(3), np.eye(3).ravel()]), dtype)]
   for b in range(1, len(chain.parent)):
     p = chain.parent[b]
-    pos = xpos[p] + matvec3(xmat[p], chain.body_pos[b].astype(dtype))
-    mat = matmul3(xmat[p], chain.body_mat[b].astype(dtype))
+    x = [_add(u, v) for u, v in zip(pos[p], _mv(mat[p], _consts(chain.body_pos[b])))]
+    r = _mm(mat[p], _consts(chain.body_mat[b]))
     qa = chain.body_qadr[b]
     if qa >= 0:
-      anchor = pos + matvec3(mat, chain.jnt_pos[b].astype(dtype))
-      mat = matmul3(mat, _axis_rotation(chain.jnt_axis[b], q[qa]).astype(dtype))
-      pos = anchor - matvec3(mat, chain.jnt_pos[b].astype(dtype))
-    xpos.append(pos)
-    xmat.append(mat)
-  return jnp.stack(xpos), jnp.stack(xmat)
+      jp = _consts(chain.jnt_pos[b])
+      anchor = [_add(u, v) for u, v in zip(x, _mv(r, jp))]
+      r = _mm(r, _hinge(chain.jnt_axis[b], cos[qa], sin[qa]))
+      x = [_add(u, _mul(-1.0, v)) for u, v in zip(anchor, _mv(r, jp))]
+    row = jnp.stack([entry(v) for v in x + r])
+    if qa >= 0:  # the materialisation point (welded bodies stay constant-folded entries)
+      row = jax.lax.optimization_barrier(row)
+      x, r = [row[i] for i in range(3)], [row[3 + i] for i in range(9)]
+    rows.append(row)
+    pos.append(x)
+    mat.append(r)
+  rows = jnp.stack(rows)
+  return rows[:, :3], rows[:, 3:].reshape(-1, 3, 3)
 
 
 def frames(chain: Chain, xpos, xmat, body_ids, local_pos, local_mat):
