@@ -170,11 +170,10 @@ def _hinge(axis: np.ndarray, c, s) -> list:
                _snap(aat[i, j])) for i in range(3) for j in range(3)]
 
 
-def fk(chain: Chain, q: jax.Array) -> tuple[jax.Array, jax.Array]:
-  """Body frames for one configuration. q (nq,) -> xpos (nbody, 3), xmat (nbody, 3, 3)."""
+def _walk(chain: Chain, q: jax.Array) -> tuple[list, list, list]:
+  """One configuration -> per-body position / rotation entries and the bodies' (12,) rows."""
   dtype = q.dtype
   cos, sin = jnp.cos(q), jnp.sin(q)
-  entry = lambda v: jnp.asarray(v, dtype)  # noqa: E731
   pos, mat = [[0.0] * 3], [_consts(np.eye(3))]
   rows = [jnp.asarray(np.concatenate([np.zeros(3), np.eye(3).ravel()]), dtype)]
   for b in range(1, len(chain.parent)):
@@ -187,14 +186,41 @@ def fk(chain: Chain, q: jax.Array) -> tuple[jax.Array, jax.Array]:
       anchor = [_add(u, v) for u, v in zip(x, _mv(r, jp))]
       r = _mm(r, _hinge(chain.jnt_axis[b], cos[qa], sin[qa]))
       x = [_add(u, _mul(-1.0, v)) for u, v in zip(anchor, _mv(r, jp))]
-    row = jnp.stack([entry(v) for v in x + r])
+    row = _stack(x + r, dtype)
     if qa >= 0:  # the materialisation point (welded bodies stay constant-folded entries)
       row = jax.lax.optimization_barrier(row)
       x, r = [row[i] for i in range(3)], [row[3 + i] for i in range(9)]
     rows.append(row)
     pos.append(x)
     mat.append(r)
-  rows = jnp.stack(rows)
+  return pos, mat, rows
+
+
+def _stack(entries: list, dtype) -> jax.Array:
+  """Entries (Python floats or scalar arrays) -> one (len,) array."""
+  return jnp.stack([jnp.asarray(v, dtype) for v in entries])
+
+
+def _frame_entries(pos: list, mat: list, body_ids, local_pos, local_mat) -> tuple[list, list]:
+  """Entries of frames rigidly attached to bodies (constant local offsets)."""
+  fp, fm = [], []
+  for b, lp, lm in zip(body_ids, local_pos, local_mat):
+    fp.append([_add(u, v) for u, v in zip(pos[b], _mv(mat[b], _consts(lp)))])
+    fm.append(_mm(mat[b], _consts(lm)))
+  return fp, fm
+
+
+def _frames_from_q(chain: Chain, q: jax.Array, body_ids, local_pos, local_mat):
+  pos, mat, _ = _walk(chain, q)
+  fp, fm = _frame_entries(pos, mat, body_ids, local_pos, local_mat)
+  k = len(fp)
+  return (_stack([v for e in fp for v in e], q.dtype).reshape(k, 3),
+          _stack([v for e in fm for v in e], q.dtype).reshape(k, 3, 3))
+
+
+def fk(chain: Chain, q: jax.Array) -> tuple[jax.Array, jax.Array]:
+  """Body frames for one configuration. q (nq,) -> xpos (nbody, 3), xmat (nbody, 3, 3)."""
+  rows = jnp.stack(_walk(chain, q)[2])
   return rows[:, :3], rows[:, 3:].reshape(-1, 3, 3)
 
 
@@ -208,38 +234,53 @@ def frames(chain: Chain, xpos, xmat, body_ids, local_pos, local_mat):
 def site_poses(chain: Chain, q: jax.Array, site_ids=None):
   """World site poses for one configuration. q (nq,) -> pos (k, 3), mat (k, 3, 3)."""
   ids = np.arange(len(chain.site_body)) if site_ids is None else np.asarray(site_ids)
-  xpos, xmat = fk(chain, q)
-  return frames(chain, xpos, xmat, chain.site_body[ids], chain.site_pos[ids], chain.site_mat[ids])
+  return _frames_from_q(chain, q, chain.site_body[ids], chain.site_pos[ids], chain.site_mat[ids])
 
 
 def geom_poses(chain: Chain, q: jax.Array, geom_ids=None):
   """World geom poses for one configuration. q (nq,) -> pos (k, 3), mat (k, 3, 3)."""
   ids = np.arange(len(chain.geom_body)) if geom_ids is None else np.asarray(geom_ids)
-  xpos, xmat = fk(chain, q)
-  return frames(chain, xpos, xmat, chain.geom_body[ids], chain.geom_pos[ids], chain.geom_mat[ids])
+  return _frames_from_q(chain, q, chain.geom_body[ids], chain.geom_pos[ids], chain.geom_mat[ids])
+
+
+def _cross(a: list, b: list) -> list:
+  return [_add(_mul(a[1], b[2]), _mul(-1.0, _mul(a[2], b[1]))),
+          _add(_mul(a[2], b[0]), _mul(-1.0, _mul(a[0], b[2]))),
+          _add(_mul(a[0], b[1]), _mul(-1.0, _mul(a[1], b[0])))]
 
 
 def site_jacobians(chain: Chain, q: jax.Array, site_ids):
   """Site poses and geometric Jacobians (like `mj_jacSite`) from one FK pass.
 
   q (nq,) -> pos (k, 3), mat (k, 3, 3), jacp (k, 3, nq), jacr (k, 3, nq); columns of joints
-  that do not move a site are zero.
+  that do not move a site are zero. Column j of a hinge with world axis w and anchor a is
+  w x (p - a) (translation) and w (rotation).
   """
   ids = np.asarray(site_ids)
-  xpos, xmat = fk(chain, q)
-  pos, mat = frames(chain, xpos, xmat, chain.site_body[ids], chain.site_pos[ids], chain.site_mat[ids])
-  nb = len(chain.parent)
-  bodies = [a for a in range(1, nb) if chain.body_qadr[a] >= 0]
-  w = jnp.stack([matvec3(xmat[a], chain.jnt_axis[a].astype(q.dtype)) for a in bodies])       # (J, 3)
-  anchor = jnp.stack([xpos[a] + matvec3(xmat[a], chain.jnt_pos[a].astype(q.dtype)) for a in bodies])
-  qadr = np.array([chain.body_qadr[a] for a in bodies])
-  # moves[s, j]: joint j (in `bodies` order) is an ancestor of site s.
-  moves = np.stack([chain.ancestors[chain.site_body[s], qadr] for s in ids]).astype(np.float32)
-  jp = jnp.cross(w[None], pos[:, None] - anchor[None]) * moves[..., None]    # (k, J, 3)
-  jr = jnp.broadcast_to(w[None], jp.shape) * moves[..., None]
-  jacp = jnp.zeros((len(ids), 3, chain.nq), q.dtype).at[:, :, qadr].set(jnp.swapaxes(jp, 1, 2))
-  jacr = jnp.zeros((len(ids), 3, chain.nq), q.dtype).at[:, :, qadr].set(jnp.swapaxes(jr, 1, 2))
-  return pos, mat, jacp, jacr
+  pos, mat, _ = _walk(chain, q)
+  sp, sm = _frame_entries(pos, mat, chain.site_body[ids], chain.site_pos[ids], chain.site_mat[ids])
+  axis, anchor = {}, {}  # qpos address -> world axis / anchor entries
+  for a in range(1, len(chain.parent)):
+    j = chain.body_qadr[a]
+    if j >= 0:
+      axis[j] = _mv(mat[a], _consts(chain.jnt_axis[a]))
+      anchor[j] = [_add(u, v) for u, v in zip(pos[a], _mv(mat[a], _consts(chain.jnt_pos[a])))]
+  jacp, jacr = [], []
+  for s, p in zip(ids, sp):
+    cols_p, cols_r = [], []
+    for j in range(chain.nq):
+      if j in axis and chain.ancestors[chain.site_body[s], j]:
+        cols_p.append(_cross(axis[j], [_add(u, _mul(-1.0, v)) for u, v in zip(p, anchor[j])]))
+        cols_r.append(axis[j])
+      else:
+        cols_p.append([0.0] * 3)
+        cols_r.append([0.0] * 3)
+    jacp += [cols_p[j][r] for r in range(3) for j in range(chain.nq)]
+    jacr += [cols_r[j][r] for r in range(3) for j in range(chain.nq)]
+  k, dtype = len(ids), q.dtype
+  return (_stack([v for e in sp for v in e], dtype).reshape(k, 3),
+          _stack([v for e in sm for v in e], dtype).reshape(k, 3, 3),
+          _stack(jacp, dtype).reshape(k, 3, chain.nq), _stack(jacr, dtype).reshape(k, 3, chain.nq))
 
 
 def site_jacobian(chain: Chain, q: jax.Array, site_id: int) -> tuple[jax.Array, jax.Array]:
