@@ -153,7 +153,7 @@ Command: `{env['command']}`, {env['date']}.
 Device: {env['device']} ({env['device_kind']}), host CPU {env['cpu']} x
 {env['cpu_count']}; jax {env['jax']}, flax {env['flax']}, numpy {env['numpy']},
 Python {env['python']}; host load average {env['load_avg_1m']:.1f} at the start
-(other jobs share this machine).
+({'other jobs shared the cores' if env['load_avg_1m'] > 1.0 else 'a quiet machine'}).
 
 Model: `{result['config']}` encoder (n = {result['n']}, feature dim
 {result['feature_dim']}), bundle {result['bundle_bytes']:,} bytes, loaded in

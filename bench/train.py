@@ -141,7 +141,7 @@ Command: `{env['command']}`, {env['date']}.
 Device: {env['device']} ({env['device_kind']}), host CPU {env['cpu']} x
 {env['cpu_count']}; jax {env['jax']}, flax {env['flax']}, optax {env['optax']},
 numpy {env['numpy']}, Python {env['python']}; host load average
-{env['load_avg_1m']:.1f} at the start (other jobs share this machine).
+{env['load_avg_1m']:.1f} at the start ({'other jobs shared the cores' if env['load_avg_1m'] > 1.0 else 'a quiet machine'}).
 
 Model and batch of `{result['config_task']}` (n = {result['n']},
 {result['num_params']:,} parameters), batch {result['batch_size']} anchors +
