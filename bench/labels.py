@@ -92,6 +92,7 @@ def main():
   parser.add_argument("--baseline-scales", default="all")
   parser.add_argument("--seed", type=int, default=0)
   parser.add_argument("--no-write", action="store_true")
+  parser.add_argument("--tag", default="", help="suffix of the results file names")
   args = parser.parse_args()
   env = environment()
   if args.data == "synthetic":
@@ -171,7 +172,7 @@ def main():
   md = "\n".join(md_lines)
   print(md)
   if not args.no_write:
-    for p in write_results(f"labels_{env['platform']}", result, md):
+    for p in write_results(f"labels_{env['platform']}{args.tag}", result, md):
       print("wrote", p)
 
 
