@@ -45,17 +45,38 @@ class StandInScenes:
     return tasks.get_task(self.task_name).export_xml(path, obstacles=self.obstacles[i])
 
 
-def stand_in_scenes(name, num=2, seed=0, restarts=8):
+def stand_in_scenes(name, num=2, seed=0, restarts=8, draws=128, near_goal=None):
   """Scenes whose start / goal object poses come from valid projected configurations (so IK
-  has solutions); candidates = that configuration + distinct IK solutions from `restarts` seeds."""
+  has solutions); candidates = that configuration + distinct IK solutions from `restarts` seeds.
+
+  ``near_goal`` (rad): the goal configuration is a valid projection of the start moved by that
+  much along its null space (an easy query) instead of an independent random configuration.
+  """
   task = tasks.get_task(name)
   fns = ptasks.task_fns(task)
   key = jax.random.PRNGKey(seed)
   obstacles = np.array([[c, [0.05, 0.05, 0.05]] for c in FAR])
   sp = ptasks.stack_params([ptasks.scene_params(task, obstacles)])
-  q, _, _ = jax.jit(jax.vmap(lambda x: task.project(x, tol=1e-4)))(task.random_q(key, (128,)))
-  ok = np.asarray(ptasks.candidate_ok(task, fns)(q[None], sp)[0])
-  q = np.asarray(q)[ok][:2 * num]
+  project = jax.jit(jax.vmap(lambda x: task.project(x, tol=1e-4)))
+  valid = lambda x: np.asarray(ptasks.candidate_ok(task, fns)(x[None], sp)[0])  # noqa: E731
+  q, _, _ = project(task.random_q(key, (draws,)))
+  q = np.asarray(q)[valid(q)]
+  if near_goal is None:
+    q = q[:2 * num]
+  else:
+    starts, goals = [], []
+    for qs in q:
+      ns = np.asarray(task.nullspace(jnp.asarray(qs)))
+      d = ns @ np.random.default_rng(len(starts)).normal(size=(16, ns.shape[1])).T   # (n, 16)
+      d = near_goal * d / np.linalg.norm(d, axis=0)
+      qg, _, _ = project(jnp.asarray(qs[:, None] + d, jnp.float32).T)
+      qg = np.asarray(qg)[valid(qg)]
+      if len(qg):
+        starts.append(qs)
+        goals.append(qg[0])
+      if len(starts) == num:
+        break
+    q = np.stack([x for pair in zip(starts, goals) for x in pair]) if starts else q[:0]
   assert len(q) == 2 * num, "too few valid projected configurations"
   pos, mat = jax.vmap(task.object_pose)(jnp.asarray(q))
   boxes, active = task.scene_boxes(obstacles)
@@ -128,8 +149,8 @@ def test_cli_rejects_latent_and_unknown_names():
 # ------------------------------------------------------------ real tasks ---
 
 
-def _run_and_check(name, tmp_path, bundle=None, time_limit=20.0):
-  scenes = stand_in_scenes(name)
+def _run_and_check(name, tmp_path, bundle=None, time_limit=20.0, **scene_kw):
+  scenes = stand_in_scenes(name, **scene_kw)
   strategies = ("random", "joint") + (("feature",) if bundle else ())
   records = bench.run_task(name, strategies=strategies, num_scenes=2, time_limit=time_limit,
                            out=tmp_path, checkpoint=str(bundle), scenes=scenes, check=2,
@@ -197,7 +218,7 @@ def test_fixed_orientation_paths_pass_mujoco_check_and_resume(tmp_path, bundle_d
 
 @pytest.mark.skipif(not SLOW, reason="minutes of compilation on a CPU; JAXCONN_SLOW_TESTS=1")
 def test_dual_fixed_paths_pass_mujoco_check(tmp_path):
-  _run_and_check("dual_fixed", tmp_path, time_limit=30.0)
+  _run_and_check("dual_fixed", tmp_path, time_limit=30.0, draws=512, near_goal=0.3)
 
 
 def test_record_survives_partial_runs(tmp_path):
