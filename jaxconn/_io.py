@@ -6,6 +6,7 @@ temporary file behind.
 
 from __future__ import annotations
 
+import json
 import os
 import pathlib
 import tempfile
@@ -29,3 +30,27 @@ def atomic_write(path: str | os.PathLike, write: Callable[[Any], None],
     pathlib.Path(tmp).unlink(missing_ok=True)
     raise
   return path
+
+
+def load_record(path: pathlib.Path, fresh: dict, expect: dict, what: str,
+                error: type[Exception]) -> dict:
+  """A resumable JSON record: ``fresh`` if ``path`` does not exist, else the stored one.
+
+  The stored record must carry the ``expect`` items (format, task, ...; else "is not
+  <what>") and ``fresh``'s settings; every mismatch raises ``error`` naming the fix.
+  """
+  if not path.exists():
+    return fresh
+  try:
+    rec = json.loads(path.read_text())
+  except ValueError as e:
+    raise error(f"{path}: unreadable record ({e}); delete it to re-run") from e
+  if any(rec.get(k) != v for k, v in expect.items()):
+    raise error(f"{path} is not {what}")
+  settings = fresh["settings"]
+  if rec["settings"] != settings:
+    diff = {k: (rec["settings"].get(k), v) for k, v in settings.items()
+            if rec["settings"].get(k) != v}
+    raise error(f"{path} was made with other settings {diff} (old, new): use another "
+                "--out or delete the record to start over")
+  return rec

@@ -51,7 +51,6 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
-import json
 import math
 import os
 import pathlib
@@ -61,6 +60,7 @@ from collections.abc import Callable, Sequence
 import numpy as np
 
 from jaxconn import bench
+from jaxconn import _io
 from jaxconn._io import atomic_write
 
 __all__ = ["AllPairsError", "auc", "calibration", "expected_calibration_error",
@@ -182,21 +182,10 @@ def record_path(out: str | os.PathLike, task: str, suffix: str = "json") -> path
 
 def _load_record(path: pathlib.Path, task: str, settings: dict) -> dict:
   """The record at ``path`` (its settings must match) or a fresh one."""
-  if not path.exists():
-    return {"format": FORMAT, "version": VERSION, "task": task, "settings": settings,
-            "scenes": {}}
-  try:
-    rec = json.loads(path.read_text())
-  except ValueError as e:
-    raise AllPairsError(f"{path}: unreadable record ({e}); delete it to re-run") from e
-  if rec.get("format") != FORMAT or rec.get("task") != task:
-    raise AllPairsError(f"{path} is not a jaxconn all-pairs record of task {task!r}")
-  if rec["settings"] != settings:
-    diff = {k: (rec["settings"].get(k), v) for k, v in settings.items()
-            if rec["settings"].get(k) != v}
-    raise AllPairsError(f"{path} was made with other settings {diff} (old, new): use "
-                        "another --out or delete the record to start over")
-  return rec
+  fresh = {"format": FORMAT, "version": VERSION, "task": task, "settings": settings,
+           "scenes": {}}
+  return _io.load_record(path, fresh, {"format": FORMAT, "task": task},
+                         f"a jaxconn all-pairs record of task {task!r}", AllPairsError)
 
 
 def _load_model(task_name: str, checkpoint: str):

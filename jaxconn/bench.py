@@ -65,6 +65,7 @@ from typing import Any
 
 import numpy as np
 
+from jaxconn import _io
 from jaxconn._io import atomic_write
 
 __all__ = ["PAPER_CBIRRT", "PANDA_TASKS", "PEER_PLANNERS", "STRATEGIES", "TOCABI_TASKS",
@@ -191,21 +192,9 @@ def record_path(out: pathlib.Path, task: str, planner: str, strategy: str) -> pa
 
 def load_record(path: pathlib.Path, settings: dict, head: dict) -> dict:
   """Existing record (settings must match) or a fresh one."""
-  if not path.exists():
-    return {**head, "format": FORMAT, "version": VERSION, "settings": settings,
-            "queries": {}}
-  try:
-    rec = json.loads(path.read_text())
-  except ValueError as e:
-    raise BenchError(f"{path}: unreadable record ({e}); delete it to re-run") from e
-  if rec.get("format") != FORMAT:
-    raise BenchError(f"{path} is not a jaxconn benchmark record")
-  if rec["settings"] != settings:
-    diff = {k: (rec["settings"].get(k), v) for k, v in settings.items()
-            if rec["settings"].get(k) != v}
-    raise BenchError(f"{path} was made with other settings {diff} (old, new): "
-                     "use another --out or delete the record to start over")
-  return rec
+  fresh = {**head, "format": FORMAT, "version": VERSION, "settings": settings, "queries": {}}
+  return _io.load_record(path, fresh, {"format": FORMAT}, "a jaxconn benchmark record",
+                         BenchError)
 
 
 # ---------------------------------------------------------------- inputs ---
