@@ -210,25 +210,22 @@ def _frame_entries(pos: list, mat: list, body_ids, local_pos, local_mat) -> tupl
   return fp, fm
 
 
+def _stack_frames(fp: list, fm: list, dtype) -> tuple[jax.Array, jax.Array]:
+  """Frame entries -> pos (k, 3), mat (k, 3, 3)."""
+  k = len(fp)
+  return (_stack([v for e in fp for v in e], dtype).reshape(k, 3),
+          _stack([v for e in fm for v in e], dtype).reshape(k, 3, 3))
+
+
 def _frames_from_q(chain: Chain, q: jax.Array, body_ids, local_pos, local_mat):
   pos, mat, _ = _walk(chain, q)
-  fp, fm = _frame_entries(pos, mat, body_ids, local_pos, local_mat)
-  k = len(fp)
-  return (_stack([v for e in fp for v in e], q.dtype).reshape(k, 3),
-          _stack([v for e in fm for v in e], q.dtype).reshape(k, 3, 3))
+  return _stack_frames(*_frame_entries(pos, mat, body_ids, local_pos, local_mat), q.dtype)
 
 
 def fk(chain: Chain, q: jax.Array) -> tuple[jax.Array, jax.Array]:
   """Body frames for one configuration. q (nq,) -> xpos (nbody, 3), xmat (nbody, 3, 3)."""
   rows = jnp.stack(_walk(chain, q)[2])
   return rows[:, :3], rows[:, 3:].reshape(-1, 3, 3)
-
-
-def frames(chain: Chain, xpos, xmat, body_ids, local_pos, local_mat):
-  """World poses of frames rigidly attached to bodies. -> pos (k, 3), mat (k, 3, 3)."""
-  dtype = xpos.dtype
-  bp, bm = xpos[body_ids], xmat[body_ids]
-  return bp + matvec3(bm, local_pos.astype(dtype)), matmul3(bm, local_mat.astype(dtype))
 
 
 def site_poses(chain: Chain, q: jax.Array, site_ids=None):
@@ -278,8 +275,7 @@ def site_jacobians(chain: Chain, q: jax.Array, site_ids):
     jacp += [cols_p[j][r] for r in range(3) for j in range(chain.nq)]
     jacr += [cols_r[j][r] for r in range(3) for j in range(chain.nq)]
   k, dtype = len(ids), q.dtype
-  return (_stack([v for e in sp for v in e], dtype).reshape(k, 3),
-          _stack([v for e in sm for v in e], dtype).reshape(k, 3, 3),
+  return (*_stack_frames(sp, sm, dtype),
           _stack(jacp, dtype).reshape(k, 3, chain.nq), _stack(jacr, dtype).reshape(k, 3, chain.nq))
 
 
