@@ -22,12 +22,12 @@ import tempfile
 import time
 
 import jax
-import jax.numpy as jnp
 import numpy as np
 
 # bench/train.py's helpers; importing it also puts the repo root on sys.path.
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 # pylint: disable=g-import-not-at-top,wrong-import-position
+from kinematics import ceilings
 from train import ROOT, environment, write_results
 
 from jaxconn import FeatureModel, config_utils, query
@@ -102,26 +102,13 @@ def encoder_flops(fm: FeatureModel) -> int:
   return int(sum(2 * a * b for a, b in kernels))
 
 
-def matmul_rate(size: int = 1024, repeats: int = 10) -> float:
-  """FLOP/s of a jitted float32 (size x size) @ (size x size) on the default device.
-
-  The attainable compute rate of this host / device, measured in the same run: the
-  floor for the encoder (a chain of small matmuls) is its FLOPs at this rate.
-  """
-  a = jax.random.normal(jax.random.key(1), (size, size), jnp.float32)
-  f = jax.jit(lambda x: x @ x)
-  f(a).block_until_ready()
-  t0 = time.perf_counter()
-  for _ in range(repeats):
-    out = f(a)
-  out.block_until_ready()
-  return 2 * size ** 3 * repeats / (time.perf_counter() - t0)
-
-
-def add_compute_bound(result: dict, fm: FeatureModel) -> None:
-  """Adds achieved FLOP/s per case and the floor at the measured matmul rate."""
-  flops, rate = encoder_flops(fm), matmul_rate()
+def add_compute_bound(result: dict, fm: FeatureModel, platform: str) -> None:
+  """Adds achieved FLOP/s per case and the floor at the float32 matmul rate measured in
+  this run (bench/kinematics.ceilings: the attainable compute rate of this device)."""
+  ceil = ceilings(platform)
+  flops, rate = encoder_flops(fm), ceil["f32_matmul_flops_per_s"]
   result["encoder_flops_per_config"], result["matmul_flops_per_s"] = flops, rate
+  result["matmul_n"] = ceil["matmul_n"]
   for name, case in result["cases"].items():
     if "joint" in name:
       continue  # no encoder pass
@@ -142,7 +129,7 @@ def _markdown(result: dict, env: dict) -> str:
     cs = c["select_pair_100x100_feature"]
     big = c["embed_10k"]
     bound = f"""- Limit: compute. The encoder costs {result['encoder_flops_per_config']:,} FLOPs per
-  configuration; a jitted 1024^3 float32 matmul runs at {result['matmul_flops_per_s'] / 1e9:.1f} GFLOP/s
+  configuration; a jitted {result['matmul_n']}^3 float32 matmul runs at {result['matmul_flops_per_s'] / 1e9:.1f} GFLOP/s
   here, which puts the 200-configuration select_pair floor at {cs['floor_ms']:.3f} ms; measured
   {sel:.3f} ms = {cs['fraction_of_matmul_rate']:.0%} of that rate (small 256-wide matmuls, dispatch,
   validation and transfers included); embed_10k reaches {big['fraction_of_matmul_rate']:.0%}.
@@ -186,7 +173,7 @@ def main():
             "load_s": load_s, "cases": bench(fm, args.repeats),
             "paper_embed_ms": PAPER_EMBED_MS,
             "select_target_ms": SELECT_TARGET_MS, "environment": env}
-  add_compute_bound(result, fm)
+  add_compute_bound(result, fm, env['platform'])
   print(json.dumps(result, indent=2))
   if not args.no_write:
     for path in write_results(f"query_{env['platform']}", result,
