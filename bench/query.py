@@ -28,7 +28,7 @@ import numpy as np
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 # pylint: disable=g-import-not-at-top,wrong-import-position
 from kinematics import ceilings
-from train import ROOT, environment, write_results
+from train import ROOT, environment, load_note, write_results
 
 from jaxconn import FeatureModel, config_utils, query
 from jaxconn.nn import models
@@ -140,7 +140,7 @@ Command: `{env['command']}`, {env['date']}.
 Device: {env['device']} ({env['device_kind']}), host CPU {env['cpu']} x
 {env['cpu_count']}; jax {env['jax']}, flax {env['flax']}, numpy {env['numpy']},
 Python {env['python']}; host load average {env['load_avg_1m']:.1f} at the start
-({'other jobs shared the cores' if env['load_avg_1m'] > 1.0 else 'a quiet machine'}).
+({load_note(env)}).
 
 Model: `{result['config']}` encoder (n = {result['n']}, feature dim
 {result['feature_dim']}), bundle {result['bundle_bytes']:,} bytes, loaded in

@@ -62,6 +62,11 @@ def environment() -> dict:
   }
 
 
+def load_note(env: dict) -> str:
+  """Whether the run shared the machine, from the load average at its start."""
+  return "other jobs shared the cores" if env["load_avg_1m"] > 1.0 else "a quiet machine"
+
+
 def write_results(stem: str, result: dict, markdown: str) -> list[pathlib.Path]:
   """Atomically writes results/<stem>.json and .md; returns their paths."""
   out = ROOT / "results"
@@ -141,7 +146,7 @@ Command: `{env['command']}`, {env['date']}.
 Device: {env['device']} ({env['device_kind']}), host CPU {env['cpu']} x
 {env['cpu_count']}; jax {env['jax']}, flax {env['flax']}, optax {env['optax']},
 numpy {env['numpy']}, Python {env['python']}; host load average
-{env['load_avg_1m']:.1f} at the start ({'other jobs shared the cores' if env['load_avg_1m'] > 1.0 else 'a quiet machine'}).
+{env['load_avg_1m']:.1f} at the start ({load_note(env)}).
 
 Model and batch of `{result['config_task']}` (n = {result['n']},
 {result['num_params']:,} parameters), batch {result['batch_size']} anchors +

@@ -605,12 +605,11 @@ def _bar_chart(out: pathlib.Path, recs) -> pathlib.Path:
   ax.legend(fontsize=7, ncol=3, loc="upper right")
   ax.set_title("CBiRRT success rate by start/goal selection")
   fig.tight_layout()
-  path = out / "success_rates.png"
-  tmp = path.with_suffix(".tmp.png")
-  fig.savefig(tmp, dpi=120)
-  plt.close(fig)
-  os.replace(tmp, path)
-  return path
+  try:
+    return atomic_write(out / "success_rates.png",
+                        lambda f: fig.savefig(f, dpi=120, format="png"), mode="wb")
+  finally:
+    plt.close(fig)
 
 
 # ------------------------------------------------------------------- CLI ---
