@@ -370,26 +370,42 @@ def collision_agreement(task, key, num: int = COLLISION_CONFIGS, margin: float =
   qs = rng.uniform(task.lower, task.upper, size=(num, task.n))
   fn = jax.jit(jax.vmap(lambda q: task.min_distance(q, jnp.asarray(boxes, jnp.float32),
                                                     jnp.asarray(active))))
-  dist = np.asarray(fn(jnp.asarray(qs, jnp.float32)))
+  q32 = jnp.asarray(qs, jnp.float32)
+  dist = np.asarray(fn(q32))
+  jax.block_until_ready(fn(q32))
+  jax_s = _median_time(lambda: fn(q32), 3)
   data = mujoco.MjData(model)
+  ncon = np.zeros(num, int)
+  deepest = np.full(num, np.inf)
+
+  def mj_loop():  # the peer: the verdict (ncon) and deepest contact per q, as used below
+    for k in range(num):
+      data.qpos[:] = qs[k]
+      mujoco.mj_kinematics(model, data)
+      mujoco.mj_collision(model, data)
+      ncon[k] = data.ncon
+      deepest[k] = min((c.dist for c in data.contact[:data.ncon]), default=np.inf)
+
+  mj_s = _median_time(mj_loop, 3)
   agree = near = false_free = mj_free_n = 0
   for k in range(num):
-    data.qpos[:] = qs[k]
-    mujoco.mj_kinematics(model, data)
-    mujoco.mj_collision(model, data)
-    deepest = min((c.dist for c in data.contact[:data.ncon]), default=np.inf)
-    mj_free = data.ncon == 0
+    mj_free = ncon[k] == 0
     mj_free_n += mj_free
     ours_free = dist[k] > 0
     if ours_free == mj_free:
       agree += 1
-    elif abs(dist[k]) < margin or abs(deepest) < margin:
+    elif abs(dist[k]) < margin or abs(deepest[k]) < margin:
       near += 1
-    if ours_free and deepest < -margin:
+    if ours_free and deepest[k] < -margin:
       false_free += 1
   return {"configs": num, "margin": margin, "agree": agree, "disagree_within_margin": near,
           "disagree_beyond_margin": num - agree - near, "false_free_beyond_margin": false_free,
-          "mujoco_free_fraction": mj_free_n / num}
+          "mujoco_free_fraction": mj_free_n / num,
+          # Same scene, same q, same run: our batched min_distance (one jitted call over all
+          # of them, compile excluded) vs a Python loop of mj_kinematics + mj_collision on
+          # one core (the loop's Python overhead is part of the peer's figure).
+          "jax_configs_per_s": num / jax_s, "mujoco_c_configs_per_s": num / mj_s}
+
 
 
 def accuracy(task, q32: jax.Array, ref: tuple, platform: str) -> dict:
@@ -474,7 +490,9 @@ def targets(result: dict, platform: str) -> dict:
 
 
 # ----------------------------------------------------------------------------------------
-def _fmt(x: float) -> str:
+def _fmt(x: float | None) -> str:
+  if x is None:
+    return "-"
   return f"{x:.3g}" if x < 1e4 else f"{x:.3e}"
 
 
@@ -569,13 +587,18 @@ def markdown(result: dict) -> str:
   lines += ["", "## Collision verdicts against MuJoCo C", "",
             "Random q within limits, 3 random obstacle boxes + the fixed scene; `mj_collision` "
             "on the exported model (its `<pair>` list is ours) vs `task.min_distance` > 0.", "",
+            "Throughput on the same q and scene, same run: ours one jitted batch "
+            "(`vmap(task.min_distance)`, compile excluded), MuJoCo C a Python loop of "
+            "`mj_kinematics` + `mj_collision` on one core.", "",
             "| task | configs | agree | differ within 1 mm margin | differ beyond | "
-            "free where MuJoCo penetrates > margin | MuJoCo free |", "|---|---|---|---|---|---|---|"]
+            "free where MuJoCo penetrates > margin | MuJoCo free | ours configs/s | "
+            "MuJoCo C configs/s |", "|---|---|---|---|---|---|---|---|---|"]
   for name, t in result["tasks"].items():
     a = t["collision_vs_mujoco"]
     lines.append(f"| {name} | {a['configs']} | {a['agree']} | {a['disagree_within_margin']} | "
                  f"{a['disagree_beyond_margin']} | {a['false_free_beyond_margin']} | "
-                 f"{a['mujoco_free_fraction']:.1%} |")
+                 f"{a['mujoco_free_fraction']:.1%} | {_fmt(a.get('jax_configs_per_s'))} | "
+                 f"{_fmt(a.get('mujoco_c_configs_per_s'))} |")
   lines += ["", "## Targets", ""]
   for key, tg in result["targets"].items():
     if key == "cpu_fk_jac_vs_mujoco_c":

@@ -219,19 +219,16 @@ def _object_clearance(geoms, obj_pos, obj_mat, boxes, active):
   """Minimum signed distance of the held object at (obj_pos, obj_mat) to the active boxes."""
   (cp, cm, cs), (bp, bm, bs) = geoms
   d = jnp.inf
-  cen, half = boxes[:, 0], boxes[:, 1]
   if len(cp):
     wp = obj_pos + jnp.einsum("ij,kj->ki", obj_mat, cp)
     wm = jnp.einsum("ij,kjl->kil", obj_mat, cm)
-    p0, p1 = jax.vmap(col.capsule_segment)(wp, wm, jnp.asarray(cs[:, 1]))
-    dd = jax.vmap(lambda a, b: jax.vmap(lambda c, h: col.segment_box(a - c, b - c, h))(cen, half))(p0, p1)
-    d = jnp.minimum(d, jnp.min(jnp.where(active[None], dd - cs[:, :1], jnp.inf)))
+    p0, p1 = col.capsule_segment(wp, wm, jnp.asarray(cs[:, 1]))
+    dd = col.capsules_to_aabbs(p0, p1, jnp.asarray(cs[:, 0]), boxes)
+    d = jnp.minimum(d, jnp.min(jnp.where(active[None], dd, jnp.inf)))
   if len(bp):
     wp = obj_pos + jnp.einsum("ij,kj->ki", obj_mat, bp)
     wm = jnp.einsum("ij,kjl->kil", obj_mat, bm)
-    eye = jnp.eye(3)
-    dd = jax.vmap(lambda p, r, h: jax.vmap(lambda c, hh: col.box_box(p, r, h, c, eye, hh))(cen, half))(
-        wp, wm, jnp.asarray(bs))
+    dd = col.boxes_to_aabbs(wp, wm, jnp.asarray(bs), boxes)
     d = jnp.minimum(d, jnp.min(jnp.where(active[None], dd, jnp.inf)))
   return d
 
