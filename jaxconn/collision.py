@@ -132,6 +132,18 @@ def segment_box(p0, p1, half) -> jax.Array:
   return _segment_box(_xyz(p0), _xyz(p1), _xyz(half))
 
 
+def smallest(d: jax.Array) -> jax.Array:
+  """Minimum of all entries of d -> ().
+
+  Via ``lax.top_k`` rather than ``jnp.min``: XLA:CPU fuses a min-reduction with its
+  producer and the fused reduction loop does not vectorise the distance kernels (one
+  min over fixed_orientation's 266 capsule / box distances: 29 ms for 459 configurations
+  against 3.7 ms with the distances materialised first, which top_k's separate kernel
+  forces). NaN entries: the caller rejects non-finite configurations before trusting it.
+  """
+  return -jax.lax.top_k(-d.reshape(-1), 1)[0][0]
+
+
 def capsule_segment(pos, mat, half_len):
   """Capsule axis end points from its frame (local z) -> (p0 (..., 3), p1 (..., 3))."""
   axis = mat[..., :, 2] * jnp.asarray(half_len)[..., None]

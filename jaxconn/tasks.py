@@ -289,17 +289,17 @@ class Task:
   def self_distance(self, q: jax.Array) -> jax.Array:
     """Minimum signed distance over the self pairs (robot, arms, held object)."""
     gpos, gmat = self.geom_poses(q)
-    return jnp.min(col.self_distances(self.collision, gpos, gmat))
+    return col.smallest(col.self_distances(self.collision, gpos, gmat))
 
   def min_distance(self, q: jax.Array, boxes: jax.Array | None = None, active: jax.Array | None = None):
     """Minimum signed distance over self pairs and against scene boxes (S, 2, 3) with mask (S,)."""
     gpos, gmat = self.geom_poses(q)
-    d = jnp.min(col.self_distances(self.collision, gpos, gmat))
+    d = [col.self_distances(self.collision, gpos, gmat)]
     if boxes is not None:
       if active is None:
         active = jnp.ones(boxes.shape[0], bool)
-      d = jnp.minimum(d, jnp.min(col.scene_distances(self.collision, gpos, gmat, boxes, active)))
-    return d
+      d.append(col.scene_distances(self.collision, gpos, gmat, boxes, active).reshape(-1))
+    return col.smallest(jnp.concatenate(d))
 
   def is_valid(self, q: jax.Array, boxes=None, active=None, margin: float = 0.0) -> jax.Array:
     """Within limits, orientation side check and collision-free with `margin`."""
