@@ -325,7 +325,7 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
              time_limit: float = 100.0, out: str | os.PathLike = "results",
              checkpoint: str = "runs/{task}", train_arg: str | None = None,
              scenes=None, seed: int = 0, batch_scenes: int | None = None,
-             check: int = 10, capacity: int = 8192, progress: bool = True,
+             check: int = 10, capacity: int = 32768, progress: bool = True,
              planner_overrides: dict | None = None, scenes_path: str | None = None,
              plan_fn: Callable | None = None, log=print) -> dict[str, dict]:
   """Runs (or resumes) one task's queries; -> {strategy: record}.
@@ -557,7 +557,7 @@ def write_tables(out: str | os.PathLike = "results", planner: str = "cbirrt") ->
     atomic_write(path, lambda f: f.write("\n".join(lines) + "\n"))
     written.append(path)
   if recs:
-    written.append(_bar_chart(out, recs))
+    written.append(_bar_chart(out, recs, peers))
   return written
 
 
@@ -584,27 +584,42 @@ def _settings_line(task: str, task_recs: dict, planner: str) -> str:
           f"command {commands}")
 
 
-def _bar_chart(out: pathlib.Path, recs) -> pathlib.Path:
+def _bar_chart(out: pathlib.Path, recs, peers: dict | None = None) -> pathlib.Path:
+  """success_rates.png: per task and strategy, ours, each peer planner's (where it ran the
+  task) and the paper's CBiRRT rate side by side; legend below the axes."""
   import matplotlib
   matplotlib.use("Agg")
   import matplotlib.pyplot as plt
   present = [t for t in ALL_TASKS if t in recs]
-  fig, ax = plt.subplots(figsize=(1.9 * len(present) + 2, 3.6))
-  width = 0.13
+  peers = {p: r for p, r in (peers or {}).items() if any(t in r for t in present)}
+  series = [("ours", None)] + [(PEER_PLANNERS[p], p) for p in peers] + [("paper", "paper")]
+  width = 0.8 / (len(STRATEGIES) * len(series))
+  fig, ax = plt.subplots(figsize=(max(4.5, 0.55 * len(series) * len(present) * len(STRATEGIES)
+                                      / 2 + 2), 4.2))
   colors = {"random": "tab:gray", "joint": "tab:blue", "feature": "tab:orange"}
+  styles = {None: dict(), "paper": dict(alpha=0.35, hatch="//")}
   for k, s in enumerate(STRATEGIES):
-    x = np.arange(len(present)) + (k - 1) * 2 * width
-    ours = [_stats(recs[t][s])["rate"] if s in recs[t] else np.nan for t in present]
-    paper = [PAPER_CBIRRT[t][s][2] for t in present]
-    ax.bar(x - width / 2, ours, width, color=colors[s], label=f"{STRATEGY_NAMES[s]} (ours)")
-    ax.bar(x + width / 2, paper, width, color=colors[s], alpha=0.35, hatch="//",
-           label=f"{STRATEGY_NAMES[s]} (paper)")
+    for j, (label, who) in enumerate(series):
+      slot = k * len(series) + j
+      x = np.arange(len(present)) - 0.4 + (slot + 0.5) * width
+      if who is None:
+        rates = [_stats(recs[t][s])["rate"] if s in recs[t] else np.nan for t in present]
+      elif who == "paper":
+        rates = [PAPER_CBIRRT[t][s][2] for t in present]
+      else:
+        rates = [_stats(peers[who][t][s])["rate"] if s in peers[who].get(t, {}) else np.nan
+                 for t in present]
+      style = styles.get(who, dict(alpha=0.7, hatch=".."))
+      ax.bar(x, rates, width, color=colors[s], edgecolor="black", linewidth=0.3,
+             label=f"{STRATEGY_NAMES[s]} ({label})", **style)
   ax.set_xticks(np.arange(len(present)), [t.replace("_", "\n") for t in present], fontsize=8)
   ax.set_ylabel("success rate (%)")
   ax.set_ylim(0, 105)
-  ax.legend(fontsize=7, ncol=3, loc="upper right")
-  ax.set_title("CBiRRT success rate by start/goal selection")
-  fig.tight_layout()
+  ax.set_title("Success rate by start/goal selection (CBiRRT" +
+               "".join(f", {PEER_PLANNERS[p]}" for p in peers) + ")", fontsize=10)
+  fig.legend(*ax.get_legend_handles_labels(), fontsize=7, ncol=len(STRATEGIES),
+             loc="lower center", bbox_to_anchor=(0.5, 0.0), frameon=False)
+  fig.tight_layout(rect=(0, 0.03 + 0.045 * len(series), 1, 1))
   try:
     return atomic_write(out / "success_rates.png",
                         lambda f: fig.savefig(f, dpi=120, format="png"), mode="wb")
@@ -652,7 +667,7 @@ def main(argv: Sequence[str] | None = None) -> int:
   p.add_argument("--planner", default="cbirrt", help="cbirrt (latent: not implemented)")
   p.add_argument("--batch-scenes", type=int, default=0,
                  help="scenes per batched plan call (0: all in one)")
-  p.add_argument("--capacity", type=int, default=8192, help="tree capacity (nodes)")
+  p.add_argument("--capacity", type=int, default=32768, help="tree capacity (nodes per tree)")
   p.add_argument("--tables-only", action="store_true", help="only rewrite the tables")
   p.add_argument("--no-progress", action="store_true")
   args = p.parse_args(argv)

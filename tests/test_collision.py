@@ -33,6 +33,37 @@ def test_box_sdf_hand_computed():
   assert 1.0 - 0.5 * 10.0 * col._INVPHI ** col.GOLDEN_ITERS - 1e-6 <= d <= 1.0 + 1e-6
 
 
+def _np_box_sdf(p, h):
+  d = np.abs(p) - h
+  return np.linalg.norm(np.maximum(d, 0.0), axis=-1) + np.minimum(d.max(-1), 0.0)
+
+
+def test_segment_box_broadcasts_and_bounds_dense_float64_samples(rng):
+  """(5, 4, 3) segments against (4, 3) boxes in one call; each result a lower bound of the
+  float64 SDF's minimum over 2,001 points of its segment, within the golden-section slack."""
+  p0 = rng.uniform(-1.5, 1.5, size=(5, 4, 3))
+  p1 = p0 + rng.normal(scale=0.6, size=(5, 4, 3))
+  half = rng.uniform(0.05, 0.8, size=(4, 3))
+  d = np.asarray(col.segment_box(jnp.asarray(p0, jnp.float32), jnp.asarray(p1, jnp.float32),
+                                 jnp.asarray(half, jnp.float32)))
+  assert d.shape == (5, 4)
+  t = np.linspace(0.0, 1.0, 2001)[:, None, None, None]
+  dense = _np_box_sdf(p0 + t * (p1 - p0), half).min(0)
+  length = np.linalg.norm(p1 - p0, axis=-1)
+  slack = 0.5 * length * col._INVPHI ** col.GOLDEN_ITERS + 1e-5
+  sample_gap = length / 2000  # the dense minimum overshoots the true one by at most this
+  assert np.all(d <= dense + 1e-5)
+  assert np.all(d >= dense - sample_gap - slack)
+
+
+def test_smallest_is_the_minimum(rng):
+  d = rng.normal(size=(7, 19, 14)).astype(np.float32)
+  d[3, 5, 2] = -4.0
+  assert float(col.smallest(jnp.asarray(d))) == -4.0
+  batched = jax.jit(jax.vmap(col.smallest))(jnp.asarray(d))
+  np.testing.assert_array_equal(np.asarray(batched), d.reshape(7, -1).min(-1))
+
+
 # Capsule/box and box/box distances are lower bounds: below the truth by at most half the
 # final golden-section bracket times the segment (edge) length; the longest edge in any
 # scene is the 2.7 m base box of `triple`.
