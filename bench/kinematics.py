@@ -371,8 +371,7 @@ def collision_agreement(task, key, num: int = COLLISION_CONFIGS, margin: float =
   fn = jax.jit(jax.vmap(lambda q: task.min_distance(q, jnp.asarray(boxes, jnp.float32),
                                                     jnp.asarray(active))))
   q32 = jnp.asarray(qs, jnp.float32)
-  dist = np.asarray(fn(q32))
-  jax.block_until_ready(fn(q32))
+  dist = np.asarray(fn(q32))  # also the warm-up of the timing below
   jax_s = _median_time(lambda: fn(q32), 3)
   data = mujoco.MjData(model)
   ncon = np.zeros(num, int)
@@ -405,7 +404,6 @@ def collision_agreement(task, key, num: int = COLLISION_CONFIGS, margin: float =
           # of them, compile excluded) vs a Python loop of mj_kinematics + mj_collision on
           # one core (the loop's Python overhead is part of the peer's figure).
           "jax_configs_per_s": num / jax_s, "mujoco_c_configs_per_s": num / mj_s}
-
 
 
 def accuracy(task, q32: jax.Array, ref: tuple, platform: str) -> dict:
@@ -490,9 +488,7 @@ def targets(result: dict, platform: str) -> dict:
 
 
 # ----------------------------------------------------------------------------------------
-def _fmt(x: float | None) -> str:
-  if x is None:
-    return "-"
+def _fmt(x: float) -> str:
   return f"{x:.3g}" if x < 1e4 else f"{x:.3e}"
 
 
@@ -597,8 +593,8 @@ def markdown(result: dict) -> str:
     a = t["collision_vs_mujoco"]
     lines.append(f"| {name} | {a['configs']} | {a['agree']} | {a['disagree_within_margin']} | "
                  f"{a['disagree_beyond_margin']} | {a['false_free_beyond_margin']} | "
-                 f"{a['mujoco_free_fraction']:.1%} | {_fmt(a.get('jax_configs_per_s'))} | "
-                 f"{_fmt(a.get('mujoco_c_configs_per_s'))} |")
+                 f"{a['mujoco_free_fraction']:.1%} | {_fmt(a['jax_configs_per_s'])} | "
+                 f"{_fmt(a['mujoco_c_configs_per_s'])} |")
   lines += ["", "## Targets", ""]
   for key, tg in result["targets"].items():
     if key == "cpu_fk_jac_vs_mujoco_c":

@@ -94,7 +94,8 @@ def _segment_box(p0: list, p1: list, half: list) -> jax.Array:
   dtype = jnp.result_type(*p0, *p1, *half)
   seg = [b - a for a, b in zip(p0, p1)]
   # Materialise the inputs once: otherwise XLA fuses their producers (frame changes, box
-  # edge corners) into each of the ~20 SDF evaluations below and recomputes them there.
+  # edge corners, forward kinematics) into each of the ~20 SDF evaluations below and
+  # recomputes them there (is_valid, fixed_orientation, 459 configurations: 19 ms without).
   rows = jax.lax.optimization_barrier(jnp.stack([jnp.broadcast_to(x, shape) for x in p0 + seg]))
   p0, seg = [rows[i] for i in range(3)], [rows[3 + i] for i in range(3)]
   f = lambda t: _box_sdf([a + t * s for a, s in zip(p0, seg)], half)  # noqa: E731
@@ -150,10 +151,15 @@ def capsule_segment(pos, mat, half_len):
   return pos - axis, pos + axis
 
 
+def _in_frame(p, pos, mat) -> list:
+  """Points p (..., 3) in the frame (pos (..., 3), mat (..., 3, 3)): mat^T (p - pos) as [x, y, z]."""
+  rel = [p[..., j] - pos[..., j] for j in range(3)]
+  return [sum(mat[..., j, i] * rel[j] for j in range(3)) for i in range(3)]
+
+
 def _edges_in(p1, r1, h1, p2, r2):
   """Box-1 edges (corners p1 + r1 (s * h1)) in box-2's frame -> (start, end) 3-lists of (..., 12)."""
-  rel = [p1[..., i] - p2[..., i] for i in range(3)]
-  t = [sum(r2[..., j, i] * rel[j] for j in range(3)) for i in range(3)]        # r2^T (p1 - p2)
+  t = _in_frame(p1, p2, r2)                                                     # r2^T (p1 - p2)
   rot = [[sum(r2[..., k, i] * r1[..., k, j] for k in range(3)) for j in range(3)]
          for i in range(3)]                                                     # r2^T r1
   ends = []
@@ -207,9 +213,8 @@ def self_distances(cm: CollisionModel, gpos: jax.Array, gmat: jax.Array) -> jax.
     i, k = cm.cb_pairs[:, 0], cm.cb_pairs[:, 1]
     p0, p1 = capsule_segment(gpos[cm.cap_geom[i]], gmat[cm.cap_geom[i]], cm.cap_half[i].astype(gpos.dtype))
     bp, bm = gpos[cm.box_geom[k]], gmat[cm.box_geom[k]]
-    local = lambda p: [sum(bm[:, j, r] * (p[:, j] - bp[:, j]) for j in range(3)) for r in range(3)]  # noqa: E731
     half = [jnp.asarray(cm.box_half[k, r], gpos.dtype) for r in range(3)]
-    d = _segment_box(local(p0), local(p1), half)
+    d = _segment_box(_in_frame(p0, bp, bm), _in_frame(p1, bp, bm), half)
     out.append(d - cm.cap_radius[i].astype(gpos.dtype))
   if len(cm.bb_pairs):
     i, k = cm.bb_pairs[:, 0], cm.bb_pairs[:, 1]
