@@ -354,7 +354,7 @@ def fuzzy_graph(knn_idx: np.ndarray, knn_dist: np.ndarray
   d = knn_dist - rho[:, None]
   with np.errstate(divide="ignore", invalid="ignore"):
     vals = np.where((d <= 0.0) | (sigma[:, None] == 0.0), 1.0,
-                    np.exp(-d / sigma[:, None])).astype(np.float32)
+                    np.exp(-np.maximum(d, 0.0) / sigma[:, None])).astype(np.float32)
   vals[knn_idx == np.arange(n)[:, None]] = 0.0
   # copy=True: eliminate_zeros below compacts the index array in place.
   a = scipy.sparse.csr_matrix(

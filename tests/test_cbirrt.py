@@ -271,3 +271,59 @@ def test_shortcut_and_splice_in_the_plane():
   spliced, n = path_lib.splice(path, jnp.int32(6), 1, 4, seg, 2)
   np.testing.assert_array_equal(
       spliced[:int(n)], [[0, 0], [1, 1], [7, 7], [8, 8], [4, 0], [5, 1]])
+
+
+def _reference_steer(cfg, params, lower, upper):
+  """One path's steer with every edge checked at the lam * step bound (no batch sizing)."""
+  def steer(q_from, q_to, enabled):
+    num = cfg.max_extend_steps
+
+    def body(c):
+      k, q, _, _, seg = c
+      step = cbirrt._step(toy.SPHERE, cfg, q, q_to, jnp.bool_(True), params,  # pylint: disable=protected-access
+                          lower, upper)
+      keep = step.moved & ~step.reached
+      seg = seg.at[jnp.where(keep, k, num)].set(step.q, mode="drop")
+      k = k + keep.astype(jnp.int32)
+      return k, jnp.where(keep, step.q, q), keep & (k < num), step.reached, seg
+
+    k, _, _, reached, seg = jax.lax.while_loop(
+        lambda c: c[2], body, (jnp.int32(0), q_from, enabled, jnp.bool_(False),
+                               jnp.zeros((num,) + q_from.shape, q_from.dtype)))
+    return seg, k, reached
+  return steer
+
+
+def test_batched_shortcut_equals_per_path_shortcut():
+  # Coarse paths on the sphere (every 12th point of planned, densified ones):
+  # shortcutting them as one batch, whose edge checks are sized by the
+  # batch's longest step, must give exactly what shortcutting each path alone
+  # with full-size edge checks gives; rows with count < 3 stay as they are.
+  num = 4
+  starts, goals, scene = toy.sphere_batch(num, gap=0.3)
+  cfg = dataclasses.replace(CFG, shortcut_iters=0)
+  res = cbirrt.plan(toy.SPHERE, cfg, starts, goals, scene, -LIM3, LIM3,
+                    jax.random.key(2), max_iters=400)
+  assert res.success.all()
+  size = 64
+  paths, counts = np.zeros((num, size, 3), np.float32), np.zeros(num, np.int32)
+  for b, p in enumerate(res.paths):
+    sub = np.concatenate([p[:-1:12], p[-1:]])[:size]
+    paths[b, :len(sub)], counts[b] = sub, len(sub)
+  counts[3] = 2  # a two-waypoint path: nothing to shortcut
+  keys = jax.random.key_data(jax.random.split(jax.random.key(5), num))
+  cfg = dataclasses.replace(CFG, shortcut_iters=8)
+  got, got_count = cbirrt._shortcut(  # pylint: disable=protected-access
+      toy.SPHERE, cfg, 0, jnp.asarray(paths), jnp.asarray(counts), keys, scene,
+      jnp.asarray(-LIM3), jnp.asarray(LIM3))
+  changed = 0
+  for b in range(num):
+    row = jax.tree.map(lambda x, b=b: x[b], scene)
+    want, want_count = jax.jit(path_lib.shortcut, static_argnums=(3, 4))(
+        jnp.asarray(paths[b]), jnp.asarray(counts[b]), jax.random.fold_in(keys[b], 1),
+        _reference_steer(cfg, row, jnp.asarray(-LIM3), jnp.asarray(LIM3)), 8)
+    np.testing.assert_array_equal(np.asarray(got[b]), np.asarray(want))
+    assert int(got_count[b]) == int(want_count)
+    changed += int(not np.array_equal(np.asarray(got[b]), paths[b]))
+  np.testing.assert_array_equal(np.asarray(got[3]), paths[3])
+  assert changed >= 2  # the comparison covers accepted shortcuts

@@ -45,7 +45,9 @@ problem b was solved (chunks last about ``target_chunk_s``, so this is
 conservative by at most one chunk); in a batch, the B problems share the
 device, so it is the batch's time, not a single query's. Path post-processing
 (extraction, shortcutting, densification, re-validation) runs once after the
-search and is reported as ``postprocess_s`` for the whole batch.
+search and is reported as ``postprocess_s`` for the whole batch; the solved
+paths are shortcut a few at a time (``_SHORTCUT_LANES``: unsolved problems cost
+nothing there) with the same batch-wide edge sizing as the search.
 
 Between consecutive returned waypoints (both on the manifold within
 ``residual_tol`` and valid, at most ``edge_resolution`` apart) the straight
@@ -83,7 +85,11 @@ _EXTEND, _CONNECT = 0, 1
 # Planning-time checks are this much stricter than the final re-validation, so
 # float rounding between two compiled programs cannot flip a verdict.
 _STRICT = 0.999
-_DENSIFY_CHUNK = 2048  # edges per densification call (one compiled shape)
+_DENSIFY_CHUNK = 256  # edges per densification call (one compiled shape)
+# Solved problems shortcut per call (one compiled shape; padding rows are
+# disabled but still evaluated, and on the CPU every row costs its share).
+_SHORTCUT_LANES = {"cpu": 8}
+_SHORTCUT_LANES_DEFAULT = 256
 
 
 class Status(enum.IntEnum):
@@ -282,6 +288,21 @@ def _with_edge(step: _Step, edge_ok: jax.Array) -> _Step:
                moved=step.moved & edge_ok)
 
 
+def _edge_ok(fns: ConstrainedFns, cfg: CBiRRTConfig, qa: jax.Array, qb: jax.Array,
+             params: Any, lower: jax.Array, upper: jax.Array,
+             edge: jax.Array) -> jax.Array:
+  """The planning-time edge verdict () with ``_edge_limits(cfg)[edge]`` segments.
+
+  ``edge`` must be the same for the whole batch (a batch-wide bucket of the
+  longest step, see ``_tick``): under vmap the switch then stays one branch.
+  """
+  branches = [
+      functools.partial(_edge, fns, cfg, slack=_STRICT, max_segments=m)
+      for m in _edge_limits(cfg)]
+  return jax.lax.switch(edge, [lambda *a, f=f: f(*a)[2] for f in branches],
+                        qa, qb, params, lower, upper)
+
+
 def _step(fns: ConstrainedFns, cfg: CBiRRTConfig, q: jax.Array, target: jax.Array,
           target_on: jax.Array, params: Any, lower: jax.Array,
           upper: jax.Array) -> _Step:
@@ -378,13 +399,7 @@ def _commit(fns: ConstrainedFns, cfg: CBiRRTConfig, s: PlanState, step: _Step,
   """
   active = s.status == Status.TIMEOUT
   q = s.trees.nodes[s.grow, s.cur]
-  branches = [
-      functools.partial(_edge, fns, cfg, slack=_STRICT, max_segments=m)
-      for m in _edge_limits(cfg)]
-  edge_ok = jax.lax.switch(
-      edge, [lambda *a, f=f: f(*a)[2] for f in branches],
-      q, step.q, params, lower, upper)
-  step = _with_edge(step, edge_ok)
+  step = _with_edge(step, _edge_ok(fns, cfg, q, step.q, params, lower, upper, edge))
   is_ext = s.phase == _EXTEND
   joined = ~is_ext & step.reached  # CONNECT reached the other tree's node
   want = active & step.moved & ~joined
@@ -431,23 +446,44 @@ def _bucket(limits: tuple[int, ...], need: jax.Array) -> jax.Array:
                      len(limits) - 1).astype(jnp.int32)
 
 
-def _steer(fns: ConstrainedFns, cfg: CBiRRTConfig, q_from: jax.Array,
-           q_to: jax.Array, enabled: jax.Array, params: Any, lower: jax.Array,
-           upper: jax.Array) -> tuple[jax.Array, jax.Array, jax.Array]:
-  """q_from (n,), q_to (n,) on the manifold -> path.SteerFn's (seg (S, n), k (), reached ())."""
+def _steer_batch(fns: ConstrainedFns, cfg: CBiRRTConfig, params_axes: Any,
+                 q_from: jax.Array, q_to: jax.Array, enabled: jax.Array,
+                 params: Any, lower: jax.Array, upper: jax.Array
+                 ) -> tuple[jax.Array, jax.Array, jax.Array]:
+  """q_from (G, n), q_to (G, n) on the manifold, enabled (G,) -> path.shortcut_batch's steer.
+
+  Repeats checked constrained steps from q_from toward q_to (at most
+  ``max_extend_steps``), keeping the points that moved and stopping a row at
+  the first step that fails or reaches q_to. Like ``_tick``, every step sizes
+  its edge checks by the longest step in the batch (most steps need the
+  smallest of ``_edge_limits``, not the ``lam * step`` bound); the verdicts do
+  not depend on that choice.
+  """
   num = cfg.max_extend_steps
-  seg = jnp.zeros((num,) + q_from.shape, q_from.dtype)
+  rows = jnp.arange(q_from.shape[0])
+  seg = jnp.zeros((q_from.shape[0], num) + q_from.shape[1:], q_from.dtype)
+  propose = jax.vmap(
+      lambda q, t, p: _propose(fns, cfg, q, t, jnp.bool_(True), p, lower, upper),
+      in_axes=(0, 0, params_axes))
+  check = jax.vmap(
+      lambda q, qn, p, e: _edge_ok(fns, cfg, q, qn, p, lower, upper, e),
+      in_axes=(0, 0, params_axes, None))
 
   def body(c):
-    k, q, _, _, seg = c
-    step = _step(fns, cfg, q, q_to, jnp.bool_(True), params, lower, upper)
-    keep = step.moved & ~step.reached
-    seg = seg.at[jnp.where(keep, k, num)].set(step.q, mode="drop")
+    k, q, active, reached, seg = c
+    step, segments = propose(q, q_to, params)
+    edge = _bucket(_edge_limits(cfg), jnp.max(jnp.where(active, segments, 1)) + 1)
+    step = _with_edge(step, check(q, step.q, params, edge))
+    keep = active & step.moved & ~step.reached
+    seg = seg.at[rows, jnp.where(keep, k, num)].set(step.q, mode="drop")
+    reached = jnp.where(active, step.reached, reached)
     k = k + keep.astype(jnp.int32)
-    return k, jnp.where(keep, step.q, q), keep & (k < num), step.reached, seg
+    return k, jnp.where(keep[:, None], step.q, q), keep & (k < num), reached, seg
 
   k, _, _, reached, seg = jax.lax.while_loop(
-      lambda c: c[2], body, (jnp.int32(0), q_from, enabled, jnp.bool_(False), seg))
+      lambda c: jnp.any(c[2]), body,
+      (jnp.zeros(rows.shape, jnp.int32), q_from, enabled,
+       jnp.zeros(rows.shape, bool), seg))
   return seg, k, reached
 
 
@@ -500,21 +536,24 @@ def _advance(fns, cfg, params_axes, state, params, lower, upper, max_iters,
           state, params, lower, upper, max_iters, num_ticks)
 
 
-@functools.partial(jax.jit, static_argnames=("fns", "cfg", "params_axes"))
-def _paths(fns, cfg, params_axes, state, params, lower, upper):
-  """-> node paths (B, 2C, n) and counts (B,) (0 where unsolved), shortcut."""
+@jax.jit
+def _extract(state):
+  """-> node paths (B, 2C, n) and counts (B,) (0 where unsolved)."""
 
-  def one(s, params):
+  def one(s):
     path, count = path_lib.extract(s.trees, s.link)
-    count = jnp.where(s.status == Status.SOLVED, count, 0)
-    if cfg.shortcut_iters > 0:
-      steer = functools.partial(_steer, fns, cfg, params=params, lower=lower,
-                                upper=upper)
-      path, count = path_lib.shortcut(path, count, jax.random.fold_in(s.key, 1),
-                                      steer, cfg.shortcut_iters)
-    return path, count
+    return path, jnp.where(s.status == Status.SOLVED, count, 0)
 
-  return jax.vmap(one, in_axes=(0, params_axes))(state, params)
+  return jax.vmap(one)(state)
+
+
+@functools.partial(jax.jit, static_argnames=("fns", "cfg", "params_axes"))
+def _shortcut(fns, cfg, params_axes, paths, counts, keys, params, lower, upper):
+  """paths (G, 2C, n), counts (G,), keys (G, 2), params of the G rows -> shortcut paths, counts."""
+  steer = functools.partial(_steer_batch, fns, cfg, params_axes, params=params,
+                            lower=lower, upper=upper)
+  keys = jax.vmap(lambda k: jax.random.fold_in(k, 1))(keys)
+  return path_lib.shortcut_batch(paths, counts, keys, steer, cfg.shortcut_iters)
 
 
 @functools.partial(jax.jit, static_argnames=("fns", "cfg", "params_axes"))
@@ -555,11 +594,34 @@ def _densify_edges(static, qa: np.ndarray, qb: np.ndarray, owner: np.ndarray,
                for i in range(3))
 
 
+def _shortcut_lanes(num: int) -> int:
+  return min(num, _SHORTCUT_LANES.get(jax.default_backend(), _SHORTCUT_LANES_DEFAULT))
+
+
+def _shortcut_rows(static, node_paths: np.ndarray, counts: np.ndarray,
+                   keys: np.ndarray, params, lower, upper) -> None:
+  """Shortcuts the solved paths in place, ``_shortcut_lanes`` rows per call."""
+  fns, cfg, params_axes = static
+  todo = np.flatnonzero(counts >= 3)
+  lanes = _shortcut_lanes(len(counts))
+  for lo in range(0, len(todo), lanes):
+    idx = todo[lo:lo + lanes]
+    take = np.concatenate([idx, np.full(lanes - len(idx), idx[0])])
+    cnt = counts[take].copy()
+    cnt[len(idx):] = 0  # padding rows: count 0, never steered
+    p, c = sharding.to_host(_shortcut(
+        fns, cfg, params_axes, node_paths[take], cnt, keys[take],
+        _take(params, take, params_axes), lower, upper))
+    node_paths[idx], counts[idx] = p[:len(idx)], c[:len(idx)]
+
+
 def _postprocess(static, state, params, lower, upper, status
                  ) -> tuple[list[np.ndarray], np.ndarray]:
   """-> densified paths (B ragged (L_b, n)) and status with REJECTED applied."""
-  node_paths, counts = sharding.to_host(
-      _paths(*static, state, params, lower, upper))
+  node_paths, counts = (np.array(x) for x in sharding.to_host(_extract(state)))
+  if static[1].shortcut_iters > 0:
+    _shortcut_rows(static, node_paths, counts, sharding.to_host(state.key),
+                   params, lower, upper)
   paths = [np.zeros((0, node_paths.shape[-1]), node_paths.dtype)
            for _ in range(len(counts))]
   solved = np.flatnonzero(counts >= 2)
@@ -641,7 +703,14 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
   state = _init_batch(*static, starts, goals, keys, params, lower, upper)
   state, _ = sharding.shard_batch(state, mesh)  # the layout _advance returns
   # Compile every program before the clock starts.
-  jax.block_until_ready(_paths(*static, state, params, lower, upper))
+  jax.block_until_ready(_extract(state))
+  if cfg.shortcut_iters > 0:
+    lanes = _shortcut_lanes(num + pad)
+    take = np.zeros(lanes, np.int32)
+    jax.block_until_ready(_shortcut(
+        *static, jnp.zeros((lanes, 2 * cfg.capacity) + starts.shape[1:], starts.dtype),
+        jnp.zeros(lanes, jnp.int32), keys[take], _take(params, take, params_axes),
+        lower, upper))
   one = np.asarray(starts[:1])
   _densify_edges(static, one, one, np.zeros(1, np.int32), params, lower, upper)
   state = _advance(*static, state, params, lower, upper, budget, 0, mesh)

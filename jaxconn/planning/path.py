@@ -19,7 +19,8 @@ import jax.numpy as jnp
 
 from jaxconn.planning import tree as tree_lib
 
-__all__ = ["edge_points", "extract", "polyline_length", "shortcut", "splice"]
+__all__ = ["edge_points", "extract", "polyline_length", "shortcut", "shortcut_batch",
+           "splice"]
 
 # One configuration (n,) -> (projected configuration (n,), success ()).
 ProjectFn = Callable[[jax.Array], tuple[jax.Array, jax.Array]]
@@ -93,6 +94,33 @@ def splice(path: jax.Array, count: jax.Array, i: jax.Array, j: jax.Array,
   return jnp.where((p < new_count)[:, None], rows, 0), new_count
 
 
+def _pick(path: jax.Array, count: jax.Array, key: jax.Array):
+  """One shortcut round's choice: -> (i, j, usable, next key)."""
+  key, k_i, k_j = jax.random.split(key, 3)
+  usable = count >= 3
+  i = jax.random.randint(k_i, (), 0, jnp.maximum(count - 2, 1))
+  j = jax.random.randint(k_j, (), i + 2, jnp.maximum(count, i + 3))
+  return i, j, usable, key
+
+
+def _accept(path: jax.Array, count: jax.Array, i: jax.Array, j: jax.Array,
+            usable: jax.Array, seg: jax.Array, k: jax.Array,
+            reached: jax.Array) -> tuple[jax.Array, jax.Array]:
+  """Splices path[i], seg[:k], path[j] in where it connects, is shorter and fits."""
+  size = path.shape[0]
+  pts = jnp.concatenate([path[i][None], seg, path[j][None]])
+  # New section: path[i], seg[:k], path[j]; pad rows repeat path[j].
+  pts = jnp.where((jnp.arange(pts.shape[0]) <= k)[:, None], pts, path[j])
+  new_len = jnp.sum(jnp.linalg.norm(jnp.diff(pts, axis=0), axis=-1))
+  old = jnp.linalg.norm(jnp.diff(path, axis=0), axis=-1)
+  idx = jnp.arange(size - 1)
+  old_len = jnp.sum(jnp.where((idx >= i) & (idx < j), old, 0))
+  better = (usable & reached & (new_len < old_len)
+            & (count - (j - i - 1) + k <= size))
+  new_path, new_count = splice(path, count, i, j, seg, k)
+  return jnp.where(better, new_path, path), jnp.where(better, new_count, count)
+
+
 def shortcut(path: jax.Array, count: jax.Array, key: jax.Array, steer: SteerFn,
              num_iters: int) -> tuple[jax.Array, jax.Array]:
   """path (P, n), count (), key -> (shortened path (P, n), count ()).
@@ -104,27 +132,37 @@ def shortcut(path: jax.Array, count: jax.Array, key: jax.Array, steer: SteerFn,
   A path with ``count < 3`` is returned unchanged (``steer`` is not called
   for it).
   """
-  size = path.shape[0]
 
   def body(_, carry):
     path, count, key = carry
-    key, k_i, k_j = jax.random.split(key, 3)
-    usable = count >= 3
-    i = jax.random.randint(k_i, (), 0, jnp.maximum(count - 2, 1))
-    j = jax.random.randint(k_j, (), i + 2, jnp.maximum(count, i + 3))
+    i, j, usable, key = _pick(path, count, key)
     seg, k, reached = steer(path[i], path[j], usable)
-    pts = jnp.concatenate([path[i][None], seg, path[j][None]])
-    # New section: path[i], seg[:k], path[j]; pad rows repeat path[j].
-    pts = jnp.where((jnp.arange(pts.shape[0]) <= k)[:, None], pts, path[j])
-    new_len = jnp.sum(jnp.linalg.norm(jnp.diff(pts, axis=0), axis=-1))
-    old = jnp.linalg.norm(jnp.diff(path, axis=0), axis=-1)
-    idx = jnp.arange(size - 1)
-    old_len = jnp.sum(jnp.where((idx >= i) & (idx < j), old, 0))
-    better = (usable & reached & (new_len < old_len)
-              & (count - (j - i - 1) + k <= size))
-    new_path, new_count = splice(path, count, i, j, seg, k)
-    path = jnp.where(better, new_path, path)
-    return path, jnp.where(better, new_count, count), key
+    path, count = _accept(path, count, i, j, usable, seg, k, reached)
+    return path, count, key
 
   path, count, _ = jax.lax.fori_loop(0, num_iters, body, (path, count, key))
   return path, count
+
+
+def shortcut_batch(paths: jax.Array, counts: jax.Array, keys: jax.Array,
+                   steer: SteerFn, num_iters: int) -> tuple[jax.Array, jax.Array]:
+  """paths (G, P, n), counts (G,), keys (G, ...) -> ``shortcut`` of every row.
+
+  ``steer`` takes and returns the batch: (from (G, n), to (G, n), enabled
+  (G,)) -> (sections (G, S, n), filled (G,), reached (G,)), so that it can
+  size its work by the whole batch (``jaxconn.planning.cbirrt`` bounds its
+  edge checks by the longest step in the batch). Row g's result equals
+  ``shortcut(paths[g], counts[g], keys[g], steer_g, num_iters)`` for the
+  per-row steer that ``steer`` applies to row g.
+  """
+
+  def body(_, carry):
+    paths, counts, keys = carry
+    i, j, usable, keys = jax.vmap(_pick)(paths, counts, keys)
+    rows = jnp.arange(paths.shape[0])
+    seg, k, reached = steer(paths[rows, i], paths[rows, j], usable)
+    paths, counts = jax.vmap(_accept)(paths, counts, i, j, usable, seg, k, reached)
+    return paths, counts, keys
+
+  paths, counts, _ = jax.lax.fori_loop(0, num_iters, body, (paths, counts, keys))
+  return paths, counts
