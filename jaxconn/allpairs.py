@@ -364,7 +364,10 @@ def run(task_name: str, *, num_scenes: int = 10, time_limit: float = 10.0,
   if not any(e["num_pairs"] for k, e in rec["scenes"].items() if int(k) < num):
     raise AllPairsError(f"{task_name}: none of the first {num} scenes has a start and a goal "
                         "candidate that pass the planner's check: nothing to study")
-  # The environment is the one of the last planning run (a resume that plans nothing keeps it).
+  # The environment is the one of the last planning run (a resume that plans nothing keeps
+  # it); the distances and the summary are this run's (``scoring``: which model, commit and
+  # command scored the stored connectivity, e.g. a new model on an old matrix).
+  rec["scoring"] = env
   return _finish(rec, fm, bundle, sq, gq, num, seed, bins, bin_mode,
                  rec.get("environment", env), path)
 
@@ -479,6 +482,9 @@ def write_report(rec: dict, out: str | os.PathLike) -> list[pathlib.Path]:
       f"{sm['pairs']} pairs; limit {st['time_limit']:g} s (batch wall clock, "
       f"scenes per batch: {st['batch_scenes'] or 'all'}), max_iters {st['max_iters']}; "
       f"model `{rec.get('checkpoint')}`",
+      *([f"- distances and summary scored by commit {rec['scoring'].get('git_commit')}: "
+         f"`{rec['scoring'].get('command')}` (the connectivity is the planning run's above)"]
+        if rec.get("scoring", env).get("command") != env.get("command") else []),
       f"- observed connected: {sm['connected']} / {sm['pairs']} pairs "
       f"({_num(sm['connection_rate'], '{:.1%}')}); scenes with a connected pair "
       f"{sm['scenes_any_connected']}, with both classes {sm['scenes_both_classes']}; "

@@ -142,7 +142,7 @@ def base_config(
 ) -> ml_collections.ConfigDict:
   """The layout every packaged config shares; ``arg`` 'quick' or None.
 
-  Layout: ``task``, ``seed``; ``data`` (num_samples, mode, tol, chunk_size:
+  Layout: ``task``, ``seed``; ``data`` (num_samples, mode, tol, chunk_size, limit_margin:
   passed to jaxconn.data.ensure_dataset); ``data_dir`` (datasets go to
   <data_dir>/data; '' = the run's workdir: set it to share them);
   ``labels`` (overrides of jaxconn.labels.default_label_config());
@@ -175,7 +175,7 @@ def base_config(
   config.seed = 0
   config.data = ml_collections.ConfigDict(dict(
       num_samples=3_000 if quick else 50_000, mode="ik", tol=1e-4,
-      chunk_size=2048))
+      chunk_size=2048, limit_margin=1e-3))
   config.data_dir = ""  # '' -> the run's workdir
   config.labels = ml_collections.ConfigDict(dict(
       n_neighbors=(10, 30) if quick else (3, 5, 10, 20, 50),

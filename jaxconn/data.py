@@ -5,8 +5,14 @@ Two sampling modes (SPEC.md):
   ``restarts`` random seeds per pose, every distinct valid solution kept;
 - ``project``: uniform q in the joint limits, Newton projection onto the manifold.
 Either way a sample is kept only if it satisfies the constraint to ``tol`` (2-norm of the
-residual), lies within the joint limits, passes the orientation side check and is free of
-self-collision (robot + held object; scene geometry absent). Each kept sample stores q and
+residual), lies within the joint limits by at least ``limit_margin`` (rad), passes the
+orientation side check and is free of self-collision (robot + held object; scene geometry
+absent). The margin matters in ``ik`` mode: the solver clamps its iterate to the limits, and
+where Newton would leave them it converges *on* a limit face (measured on fixed_orientation,
+20,000 samples: 15% had joint 2 within 0.5% of its range of a limit, against 0.4% for
+``project`` mode, whose density there is the manifold's own). Such piles are an artifact of
+the solver, not of the manifold, and distort the density that UMAP / HDBSCAN label; 1e-3 rad
+drops them and removes about 0.3% of the interior. Each kept sample stores q and
 the orthonormal null-space basis of the constraint Jacobian.
 
 Generation is chunked: chunk i uses the key ``fold_in(PRNGKey(seed), i)`` and is written
@@ -36,7 +42,10 @@ from jaxconn import sharding
 from jaxconn._io import atomic_write
 from jaxconn import tasks as tasks_lib
 
-DEFAULTS = dict(num_samples=50_000, mode="ik", tol=1e-4, chunk_size=2048, restarts=4, max_iters=150, seed=None)
+DEFAULTS = dict(num_samples=50_000, mode="ik", tol=1e-4, chunk_size=2048, restarts=4, max_iters=150,
+                limit_margin=1e-3, seed=None)
+# The settings a dataset's content depends on (besides task, size and seed): part of its file name.
+_CONTENT_KEYS = ("mode", "tol", "chunk_size", "restarts", "max_iters", "limit_margin")
 MODES = ("ik", "project")
 
 
@@ -66,7 +75,7 @@ def atomic_write_text(path: pathlib.Path, text: str) -> None:
 
 
 def _chunk_fn(task, mode: str, chunk: int, restarts: int, tol: float, max_iters: int, *,
-              mesh=None):
+              limit_margin: float = 0.0, mesh=None):
   """Jitted: key -> q (C, n), keep (C,), nullspace (C, n, n-m).
 
   The chunk's poses (``ik``) or start configurations (``project``) are drawn
@@ -76,11 +85,13 @@ def _chunk_fn(task, mode: str, chunk: int, restarts: int, tol: float, max_iters:
   the single-device chunk.
   """
   mesh = sharding.batch_mesh() if mesh is None else mesh
+  lower, upper = jnp.asarray(task.lower), jnp.asarray(task.upper)
 
   def check(q, keep):  # q (R, n), keep (R,) -> q, keep & valid, nullspace
     f = jax.vmap(task.residual)(q)
     valid = jax.vmap(task.is_valid)(q)
     keep = keep & valid & (jnp.linalg.norm(f, axis=-1) < tol)
+    keep &= jnp.all((q >= lower + limit_margin) & (q <= upper - limit_margin), axis=-1)
     return q, keep, jax.vmap(task.nullspace)(q)
 
   def ik_pose(k, pos, mat):
@@ -106,7 +117,10 @@ def _chunk_fn(task, mode: str, chunk: int, restarts: int, tol: float, max_iters:
 
 
 def dataset_stem(task: str, cfg: Mapping, seed: int) -> str:
-  return f"{task}-{cfg['mode']}-n{int(cfg['num_samples'])}-seed{seed}"
+  """File name stem: task, mode, size, seed and a hash of the other content settings."""
+  settings = json.dumps({k: cfg[k] for k in _CONTENT_KEYS}, sort_keys=True)
+  digest = hashlib.sha256(settings.encode()).hexdigest()[:8]
+  return f"{task}-{cfg['mode']}-n{int(cfg['num_samples'])}-seed{seed}-{digest}"
 
 
 def generate(task_name: str, data_cfg: Mapping | None, out_dir: str | os.PathLike, *, seed: int = 0,
@@ -129,7 +143,7 @@ def generate(task_name: str, data_cfg: Mapping | None, out_dir: str | os.PathLik
   n_target = int(cfg["num_samples"])
   chunk = int(cfg["chunk_size"])
   fn = _chunk_fn(task, cfg["mode"], chunk, int(cfg["restarts"]), float(cfg["tol"]), int(cfg["max_iters"]),
-                 mesh=mesh)
+                 limit_margin=float(cfg["limit_margin"]), mesh=mesh)
   base = jax.random.PRNGKey(seed)
   qs, nss, have, attempts, i = [], [], 0, 0, 0
   t0 = time.time()
@@ -171,7 +185,8 @@ def generate(task_name: str, data_cfg: Mapping | None, out_dir: str | os.PathLik
   manifest = {
       "task": task_name, "num_samples": int(len(q)), "seed": seed, "mode": cfg["mode"],
       "tol": float(cfg["tol"]), "restarts": int(cfg["restarts"]), "chunk_size": chunk,
-      "max_iters": int(cfg["max_iters"]), "n": task.n, "m": task.m, "manifold_dim": task.manifold_dim,
+      "max_iters": int(cfg["max_iters"]), "limit_margin": float(cfg["limit_margin"]),
+      "n": task.n, "m": task.m, "manifold_dim": task.manifold_dim,
       "joint_names": list(task.joint_names), "attempts": attempts, "chunks": i,
       "acceptance_rate": float(have / max(attempts, 1)), "seconds": elapsed,
       "samples_per_s": float(len(q) / max(elapsed, 1e-9)), "scene_xml": os.path.abspath(scene),

@@ -18,7 +18,7 @@ import dataclasses
 import functools
 import math
 import os
-from typing import Callable, Sequence
+from typing import Sequence
 
 import jax
 import jax.numpy as jnp

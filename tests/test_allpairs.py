@@ -199,6 +199,8 @@ def test_end_to_end_with_fake_planner_and_resume(tmp_path, bundle_dir):
   again = allpairs.run(TASK, plan_fn=no_plan, command="resumed", **kw)
   assert again["summary"] == rec["summary"]
   assert again["environment"]["command"] != "resumed"  # the planning run's environment stays
+  assert again["scoring"]["command"] == "resumed"  # ... and the re-scoring run is named
+  assert "scored by commit" in allpairs.write_report(again, tmp_path)[0].read_text()
   with pytest.raises(allpairs.AllPairsError, match="other settings"):
     allpairs.run(TASK, plan_fn=no_plan, **{**kw, "time_limit": 5.0})
 

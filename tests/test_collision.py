@@ -108,7 +108,6 @@ def test_pair_distances_match_mj_geomDistance(name, rng):
       else:  # exact for capsule pairs; a lower bound within 1e-4 where a box is involved
         assert ref - LOWER_BOUND_SLACK < self_d[k, p] < ref + 1e-5, (a, b, self_d[k, p], ref)
     for r, a in enumerate(static_rows):
-      is_box = a in cm.box_names
       for s, b in enumerate(box_names):
         if not active[s]:
           continue

@@ -45,12 +45,11 @@ def test_same_seed_same_file_and_resume(dataset, tmp_path):
   stem = again.name[:-4]
   chunks = tmp_path / f"{stem}.chunks"
   chunks.mkdir()
-  first = data._chunk_fn(tasks.get_task("fixed_orientation"), "ik", 64, 4, 1e-4, 100)
-  del first
   again.unlink()
   # Pretend the first chunk was finished by an earlier run.
   import jax
-  q, keep, ns = data._chunk_fn(tasks.get_task("fixed_orientation"), "ik", 64, 4, 1e-4, 100)(
+  q, keep, ns = data._chunk_fn(tasks.get_task("fixed_orientation"), "ik", 64, 4, 1e-4, 100,
+                               limit_margin=data.DEFAULTS["limit_margin"])(
       jax.random.fold_in(jax.random.PRNGKey(1), 0))
   keep = np.asarray(keep)
   data.atomic_save_npz(chunks / "chunk_00000.npz", q=np.asarray(q)[keep], nullspace=np.asarray(ns)[keep],
@@ -70,3 +69,23 @@ def test_bad_config_and_missing_file(tmp_path):
   bad.write_bytes(b"garbage")
   with pytest.raises(ValueError, match="corrupt"):
     data.load_dataset(bad)
+
+
+def test_limit_margin_drops_solutions_clamped_onto_a_limit():
+  # The IK clamps its iterate to the joint limits, so without a margin some
+  # solutions sit exactly on a limit face; the margin drops those and only those.
+  import jax
+  task = tasks.get_task("fixed_orientation")
+  lo, hi = np.asarray(task.lower), np.asarray(task.upper)
+  key = jax.random.PRNGKey(0)
+  q0, k0, _ = map(np.asarray, data._chunk_fn(task, "ik", 256, 4, 1e-4, 100)(key))
+  q1, k1, _ = map(np.asarray, data._chunk_fn(task, "ik", 256, 4, 1e-4, 100,
+                                             limit_margin=1e-3)(key))
+  np.testing.assert_array_equal(q0, q1)
+  margin = np.minimum(q0 - lo, hi - q0).min(axis=1)
+  assert (k0 & (margin == 0.0)).sum() >= 5  # solutions on a limit face exist
+  np.testing.assert_array_equal(k1, k0 & (margin >= 1e-3))
+  # The margin is part of the dataset's identity (file name).
+  cfg = data._cfg({})
+  assert data.dataset_stem("t", cfg, 0) != data.dataset_stem("t", {**cfg, "limit_margin": 0.0}, 0)
+  assert data.dataset_stem("t", cfg, 0) == data.dataset_stem("t", data._cfg({}), 0)

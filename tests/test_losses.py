@@ -1,7 +1,6 @@
 """Multi-scale InfoNCE vs a plain float64 loop over equation (1)."""
 
 import jax
-import jax.numpy as jnp
 import numpy as np
 import pytest
 
