@@ -704,13 +704,13 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
   state, _ = sharding.shard_batch(state, mesh)  # the layout _advance returns
   # Compile every program before the clock starts.
   jax.block_until_ready(_extract(state))
-  if cfg.shortcut_iters > 0:
+  if cfg.shortcut_iters > 0:  # with host inputs, as _shortcut_rows calls it (same shardings)
     lanes = _shortcut_lanes(num + pad)
     take = np.zeros(lanes, np.int32)
     jax.block_until_ready(_shortcut(
-        *static, jnp.zeros((lanes, 2 * cfg.capacity) + starts.shape[1:], starts.dtype),
-        jnp.zeros(lanes, jnp.int32), keys[take], _take(params, take, params_axes),
-        lower, upper))
+        *static, np.zeros((lanes, 2 * cfg.capacity) + starts.shape[1:], starts.dtype),
+        np.zeros(lanes, np.int32), sharding.to_host(keys)[take],
+        _take(params, take, params_axes), lower, upper))
   one = np.asarray(starts[:1])
   _densify_edges(static, one, one, np.zeros(1, np.int32), params, lower, upper)
   state = _advance(*static, state, params, lower, upper, budget, 0, mesh)
