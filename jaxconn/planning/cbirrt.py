@@ -598,10 +598,18 @@ def _shortcut_lanes(num: int) -> int:
   return min(num, _SHORTCUT_LANES.get(jax.default_backend(), _SHORTCUT_LANES_DEFAULT))
 
 
+def _shortcut_call(static, paths: np.ndarray, counts: np.ndarray, keys: np.ndarray,
+                   take: np.ndarray, params, lower, upper) -> tuple[np.ndarray, np.ndarray]:
+  """One ``_shortcut`` call on host rows (problems ``take``); also plan()'s pre-compile,
+  so that both pass the same input kinds (a device array there recompiled here)."""
+  fns, cfg, params_axes = static
+  return sharding.to_host(_shortcut(fns, cfg, params_axes, paths, counts, keys,
+                                    _take(params, take, params_axes), lower, upper))
+
+
 def _shortcut_rows(static, node_paths: np.ndarray, counts: np.ndarray,
                    keys: np.ndarray, params, lower, upper) -> None:
   """Shortcuts the solved paths in place, ``_shortcut_lanes`` rows per call."""
-  fns, cfg, params_axes = static
   todo = np.flatnonzero(counts >= 3)
   lanes = _shortcut_lanes(len(counts))
   for lo in range(0, len(todo), lanes):
@@ -609,9 +617,8 @@ def _shortcut_rows(static, node_paths: np.ndarray, counts: np.ndarray,
     take = np.concatenate([idx, np.full(lanes - len(idx), idx[0])])
     cnt = counts[take].copy()
     cnt[len(idx):] = 0  # padding rows: count 0, never steered
-    p, c = sharding.to_host(_shortcut(
-        fns, cfg, params_axes, node_paths[take], cnt, keys[take],
-        _take(params, take, params_axes), lower, upper))
+    p, c = _shortcut_call(static, node_paths[take], cnt, keys[take], take, params,
+                          lower, upper)
     node_paths[idx], counts[idx] = p[:len(idx)], c[:len(idx)]
 
 
@@ -704,13 +711,12 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
   state, _ = sharding.shard_batch(state, mesh)  # the layout _advance returns
   # Compile every program before the clock starts.
   jax.block_until_ready(_extract(state))
-  if cfg.shortcut_iters > 0:  # with host inputs, as _shortcut_rows calls it (same shardings)
+  if cfg.shortcut_iters > 0:
     lanes = _shortcut_lanes(num + pad)
     take = np.zeros(lanes, np.int32)
-    jax.block_until_ready(_shortcut(
-        *static, np.zeros((lanes, 2 * cfg.capacity) + starts.shape[1:], starts.dtype),
-        np.zeros(lanes, np.int32), sharding.to_host(keys)[take],
-        _take(params, take, params_axes), lower, upper))
+    _shortcut_call(static, np.zeros((lanes, 2 * cfg.capacity) + starts.shape[1:], starts.dtype),
+                   np.zeros(lanes, np.int32), sharding.to_host(keys)[take], take, params,
+                   lower, upper)
   one = np.asarray(starts[:1])
   _densify_edges(static, one, one, np.zeros(1, np.int32), params, lower, upper)
   state = _advance(*static, state, params, lower, upper, budget, 0, mesh)

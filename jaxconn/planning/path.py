@@ -94,7 +94,7 @@ def splice(path: jax.Array, count: jax.Array, i: jax.Array, j: jax.Array,
   return jnp.where((p < new_count)[:, None], rows, 0), new_count
 
 
-def _pick(path: jax.Array, count: jax.Array, key: jax.Array):
+def _pick(count: jax.Array, key: jax.Array):
   """One shortcut round's choice: -> (i, j, usable, next key)."""
   key, k_i, k_j = jax.random.split(key, 3)
   usable = count >= 3
@@ -135,7 +135,7 @@ def shortcut(path: jax.Array, count: jax.Array, key: jax.Array, steer: SteerFn,
 
   def body(_, carry):
     path, count, key = carry
-    i, j, usable, key = _pick(path, count, key)
+    i, j, usable, key = _pick(count, key)
     seg, k, reached = steer(path[i], path[j], usable)
     path, count = _accept(path, count, i, j, usable, seg, k, reached)
     return path, count, key
@@ -158,7 +158,7 @@ def shortcut_batch(paths: jax.Array, counts: jax.Array, keys: jax.Array,
 
   def body(_, carry):
     paths, counts, keys = carry
-    i, j, usable, keys = jax.vmap(_pick)(paths, counts, keys)
+    i, j, usable, keys = jax.vmap(_pick)(counts, keys)
     rows = jnp.arange(paths.shape[0])
     seg, k, reached = steer(paths[rows, i], paths[rows, j], usable)
     paths, counts = jax.vmap(_accept)(paths, counts, i, j, usable, seg, k, reached)
