@@ -233,7 +233,7 @@ def _q_sets(task, key, batch: int, num: int = 2):
 
 def bench_jax_ops(task, batches: dict, ceil: dict, key, log) -> dict:
   """The jitted ops (fk, fk_jac, mjx_fk, project, collision, ik) of one task."""
-  chain, sites, n = task.chain, task.tool_sites, task.n
+  chain, sites = task.chain, task.tool_sites
   boxes, active = (jnp.asarray(x) for x in task.scene_boxes())
   boxes = boxes.astype(jnp.float32)
   fns = {

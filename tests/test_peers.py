@@ -159,3 +159,26 @@ def test_ompl_plans_an_easy_query(tmp_path):
   assert np.linalg.norm(np.diff(path, axis=0), axis=-1).max() <= 0.0101
   report = check_lib.PathChecker(task, xml).check(path, start, goal)
   assert report.ok, report.problems
+
+
+def test_newton_project_is_cbirrts_projection(tmp_path):
+  """The peer's projection (float64, MuJoCo C callbacks) follows jaxconn.constraints.project
+  (JAX float32): the same verdicts and the same points from off-manifold starts."""
+  task = tasks.get_task("dual_fixed")
+  settings = peer.OmplSettings()
+  mj = peer.MujocoFns(task, task.export_xml(tmp_path / "s.xml"), ptasks.DEFAULT_MARGIN)
+  rng = np.random.default_rng(3)
+  on = _manifold_points(task, 12, seed=1)
+  q0 = np.concatenate([on + rng.normal(0.0, 0.3, on.shape),
+                       rng.uniform(task.lower, task.upper, (12, task.n))])
+  ref = jax.jit(jax.vmap(lambda x: task.project(x, tol=settings.project_tol,
+                                                max_iters=settings.max_iters)))
+  q_ref, _, fnorm_ref = (np.asarray(a) for a in ref(jnp.asarray(q0, jnp.float32)))
+  ok_ref = fnorm_ref < settings.project_tol
+  out = [peer.newton_project(mj.residual_and_jacobian, q.copy(), settings) for q in q0]
+  ok = np.array([o[1] for o in out])
+  assert ok_ref.all() and ok.all()  # the clipped DLS steps converge from all of these starts
+  for (q, converged), q_r, converged_ref in zip(out, q_ref, ok_ref):
+    assert (np.linalg.norm(mj.residual(q)) <= settings.project_tol) == converged
+    if converged and converged_ref:
+      np.testing.assert_allclose(q, q_r, atol=1e-3)

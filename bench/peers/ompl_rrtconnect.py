@@ -15,8 +15,9 @@ limit. OMPL plans each query alone (one at a time, one CPU thread) with
 
 * constraint: the task's residual and analytic Jacobian (``Task.constraints``,
   ``jaxconn.constraints``) as an ``ompl.base.Constraint`` subclass; projection
-  to ``DEFAULT_TOL / 2`` in at most 50 Newton steps, as ``planning.tasks.task_fns``
-  (``project`` overridden in Python: one FK pass per Newton step);
+  to ``DEFAULT_TOL / 2`` in at most 50 damped, clipped Newton steps, the iteration of
+  ``planning.tasks.task_fns`` (``project`` overridden in Python by ``newton_project``:
+  one FK pass per step);
 * validity: joint limits, the pinned-axis side check and a collision margin of
   ``DEFAULT_MARGIN`` (MuJoCo pairs with ``pair_margin = margin``: a contact is any
   pair closer than the margin);
@@ -77,6 +78,8 @@ class OmplSettings:
   range: float = 0.0           # RRTConnect range (0: OMPL's default)
   project_tol: float = 0.5e-3  # Constraint tolerance (= planning.tasks' project_tol)
   max_iters: int = 50          # Newton steps of a projection
+  project_damping: float = 1e-6  # DLS damping of a projection step (constraints.project's)
+  project_max_step: float = 0.5  # inf-norm clip of a projection step (constraints.project's)
   simplify_s: float = 2.0      # shortcutting budget after a solve (0: none)
   intermediate: bool = True    # RRTConnect keeps the valid geodesic states of an extension
   callbacks: str = "mujoco"    # 'mujoco' (C API + NumPy) or 'jax' (jitted)
@@ -286,6 +289,27 @@ def measure_callbacks(task, scene_xml, obstacles, margin: float, qs: np.ndarray,
 _SEEDED: list[int] = []
 
 
+def newton_project(fj, q: np.ndarray, settings: OmplSettings) -> tuple[np.ndarray, bool]:
+  """``jaxconn.constraints.project``'s iteration in float64 NumPy -> (q, |f| <= tol).
+
+  Damped least-squares steps ``J^T (J J^T + mu I)^-1 f``, each clipped to
+  ``project_max_step`` in the inf-norm, until ``|f| <= project_tol`` (2-norm) or
+  ``max_iters`` steps. (Until session 6 the peer took undamped, unclipped Newton
+  steps like OMPL's own ``Constraint::project``: of 40 uniform samples of OMPL's
+  sampler on ``dual_fixed`` none ended on the manifold, 7 with these steps. The
+  planners should differ in the search, not in the projection.) Limits are not
+  checked here: OMPL's state validity does that.
+  """
+  tol2 = settings.project_tol ** 2
+  for _ in range(settings.max_iters + 1):
+    f, jac = fj(q)
+    if f @ f <= tol2:
+      return q, True
+    dq = jac.T @ np.linalg.solve(jac @ jac.T + settings.project_damping * np.eye(len(f)), f)
+    q = q - dq * min(1.0, settings.project_max_step / (np.abs(dq).max() + 1e-12))
+  return q, False
+
+
 def _state_array(state, n: int) -> np.ndarray:
   return np.fromiter((state[i] for i in range(n)), np.float64, n)
 
@@ -305,7 +329,6 @@ def plan_query(task, fns, start, goal, time_limit: float, settings: OmplSettings
     ou.RNG.setSeed(int(seed))
     _SEEDED.append(seed)
   n, m = task.n, task.m
-  tol2 = settings.project_tol ** 2
 
   class TaskConstraint(ob.Constraint):
     def __init__(self):
@@ -319,17 +342,11 @@ def plan_query(task, fns, start, goal, time_limit: float, settings: OmplSettings
       out[:, :] = fns.jacobian(x)
 
     def project(self, x):
-      # OMPL's Constraint::project (Newton with the least-squares step, until
-      # |f| <= tolerance or max_iters), with f and J from one FK pass per step.
-      q = np.array(x, np.float64)
-      for _ in range(settings.max_iters + 1):
-        f, jac = fns.residual_and_jacobian(q)
-        if f @ f <= tol2:
-          x[:] = q
-          return True
-        q -= jac.T @ np.linalg.solve(jac @ jac.T, f)
+      # CBiRRT's projection (jaxconn.constraints.project) in float64, in place of
+      # OMPL's plain Newton: f and J from one FK pass per step.
+      q, ok = newton_project(fns.residual_and_jacobian, np.array(x, np.float64), settings)
       x[:] = q
-      return False
+      return ok
 
   rv = ob.RealVectorStateSpace(n)
   bounds = ob.RealVectorBounds(n)
@@ -493,6 +510,8 @@ def main(argv: Sequence[str] | None = None) -> int:
   bench.add_query_args(p, task_default="fixed_orientation", time_help="seconds per query")
   p.add_argument("--callbacks", default="mujoco", choices=["mujoco", "jax"])
   p.add_argument("--range", type=float, default=0.0, help="RRTConnect range (0: default)")
+  p.add_argument("--no-intermediate", action="store_true",
+                 help="RRTConnect adds only the extension's end state (OMPL's default)")
   p.add_argument("--delta", type=float, default=0.01,
                  help="geodesic step between checked states (rad)")
   p.add_argument("--simplify", type=float, default=2.0, help="shortcutting seconds (0: none)")
@@ -501,7 +520,8 @@ def main(argv: Sequence[str] | None = None) -> int:
   args = p.parse_args(argv)
   tasks_ = bench._csv(args.task, bench.ALL_TASKS, "task")
   strategies = bench._csv(args.strategy, bench.STRATEGIES, "strategy")
-  settings = OmplSettings(delta=args.delta, range=args.range, simplify_s=args.simplify, callbacks=args.callbacks)
+  settings = OmplSettings(delta=args.delta, range=args.range, simplify_s=args.simplify,
+                          intermediate=not args.no_intermediate, callbacks=args.callbacks)
   if args.measure_callbacks:
     _print_callback_costs(tasks_, args.out)
     return 0

@@ -18,7 +18,6 @@ the chest with both hands in a natural forward pose; see `TCP_QUAT` for the numb
 from __future__ import annotations
 
 import mujoco
-import numpy as np
 
 from jaxconn.robots.panda import COLLISION_GROUP, add_capsules
 
