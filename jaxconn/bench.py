@@ -165,23 +165,34 @@ def _finite(x) -> float | None:
   return x if math.isfinite(x) else None
 
 
+def git_commit(root: str | os.PathLike | None = None) -> str | None:
+  """Short HEAD of the checkout this package runs from (or ``root``), ``+dirty`` when its
+  code (jaxconn/, bench/, configs/) has uncommitted changes; None outside a git checkout."""
+  root = pathlib.Path(__file__).resolve().parents[1] if root is None else pathlib.Path(root)
+  git = lambda *a: subprocess.run(["git", *a], capture_output=True, text=True, timeout=5,
+                                  cwd=root)
+  try:
+    head = git("rev-parse", "--short", "HEAD")
+    if head.returncode or not head.stdout.strip():
+      return None
+    dirty = git("status", "--porcelain", "--untracked-files=no", "--",
+                "jaxconn", "bench", "configs").stdout.strip()
+  except (OSError, subprocess.SubprocessError):
+    return None
+  return head.stdout.strip() + ("+dirty" if dirty else "")
+
+
 def environment() -> dict[str, Any]:
   """Device, library versions, git commit and command line."""
   import jax
   import jaxlib
   import mujoco
   dev = jax.devices()[0]
-  try:
-    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True,
-                            text=True, timeout=5, cwd=pathlib.Path(__file__).parent
-                            ).stdout.strip() or None
-  except (OSError, subprocess.SubprocessError):
-    commit = None
   return {"device": f"{dev.platform}: {dev.device_kind} x{jax.device_count()}",
           "jax": jax.__version__, "jaxlib": jaxlib.__version__,
           "mujoco": mujoco.__version__, "numpy": np.__version__,
           "python": platform.python_version(), "host_cpu": platform.processor()
-          or platform.machine(), "git_commit": commit,
+          or platform.machine(), "git_commit": git_commit(),
           "command": " ".join(["python -m jaxconn.bench"] + sys.argv[1:])
           if sys.argv and sys.argv[0].endswith("bench.py") else " ".join(sys.argv)}
 

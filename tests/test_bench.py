@@ -9,6 +9,7 @@ GPU). Scenes come from a small stand-in with the arrays of ``jaxconn.scenes.Scen
 import dataclasses
 import json
 import os
+import subprocess
 
 import jax
 import jax.numpy as jnp
@@ -248,3 +249,23 @@ def test_record_survives_partial_runs(tmp_path):
   assert sorted(rec["queries"]) == ["0", "1"]
   assert {q["status"] for q in rec["queries"].values()} <= {"SOLVED", "TIMEOUT"}
   assert not list(tmp_path.rglob("*.tmp"))
+
+
+def test_git_commit_marks_uncommitted_code(tmp_path):
+  """Records name the commit; a run from a tree with uncommitted code says so."""
+  git = lambda *a: subprocess.run(["git", "-c", "user.name=t", "-c", "user.email=t@t", *a],
+                                  cwd=tmp_path, check=True, capture_output=True, text=True)
+  assert bench.git_commit(tmp_path) is None  # not a checkout
+  git("init", "-q")
+  (tmp_path / "jaxconn").mkdir()
+  (tmp_path / "jaxconn" / "m.py").write_text("x = 1\n")
+  (tmp_path / "notes.md").write_text("a\n")
+  git("add", ".")
+  git("commit", "-q", "-m", "c")
+  head = git("rev-parse", "--short", "HEAD").stdout.strip()
+  assert bench.git_commit(tmp_path) == head
+  (tmp_path / "notes.md").write_text("b\n")  # not code: still clean
+  (tmp_path / "jaxconn" / "new.py").write_text("")  # untracked: still clean
+  assert bench.git_commit(tmp_path) == head
+  (tmp_path / "jaxconn" / "m.py").write_text("x = 2\n")
+  assert bench.git_commit(tmp_path) == head + "+dirty"
