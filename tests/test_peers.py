@@ -163,7 +163,7 @@ def test_ompl_plans_an_easy_query(tmp_path):
 
 def test_newton_project_is_cbirrts_projection(tmp_path):
   """The peer's projection (float64, MuJoCo C callbacks) follows jaxconn.constraints.project
-  (JAX float32): the same verdicts and the same points from off-manifold starts."""
+  (JAX float32): both converge from off-manifold starts, to the same points."""
   task = tasks.get_task("dual_fixed")
   settings = peer.OmplSettings()
   mj = peer.MujocoFns(task, task.export_xml(tmp_path / "s.xml"), ptasks.DEFAULT_MARGIN)
@@ -178,7 +178,6 @@ def test_newton_project_is_cbirrts_projection(tmp_path):
   out = [peer.newton_project(mj.residual_and_jacobian, q.copy(), settings) for q in q0]
   ok = np.array([o[1] for o in out])
   assert ok_ref.all() and ok.all()  # the clipped DLS steps converge from all of these starts
-  for (q, converged), q_r, converged_ref in zip(out, q_ref, ok_ref):
-    assert (np.linalg.norm(mj.residual(q)) <= settings.project_tol) == converged
-    if converged and converged_ref:
-      np.testing.assert_allclose(q, q_r, atol=1e-3)
+  for (q, _), q_r in zip(out, q_ref):
+    assert np.linalg.norm(mj.residual(q)) <= settings.project_tol
+    np.testing.assert_allclose(q, q_r, atol=1e-3)
