@@ -27,6 +27,10 @@ import numpy as np
 from jaxconn.kinematics import matmul3, matvec3
 
 HI = jax.lax.Precision.HIGHEST
+# Defaults of `project` (and so of CBiRRT's projection and the OMPL peer's): DLS damping
+# mu of ``J^T (J J^T + mu I)^-1 f`` and the inf-norm clip of one step (rad).
+PROJECT_DAMPING = 1e-6
+PROJECT_MAX_STEP = 0.5
 
 
 def so3_log(r: jax.Array) -> jax.Array:
@@ -149,8 +153,8 @@ def dls_step(f: jax.Array, jac: jax.Array, damping: float) -> jax.Array:
 
 
 def project(fj: Callable[[jax.Array], tuple[jax.Array, jax.Array]], q: jax.Array, lower, upper, *,
-            tol: float = 1e-4, max_iters: int = 50, damping: float = 1e-6,
-            max_step: float = 0.5, extra_ok: Callable[[jax.Array], jax.Array] | None = None):
+            tol: float = 1e-4, max_iters: int = 50, damping: float = PROJECT_DAMPING,
+            max_step: float = PROJECT_MAX_STEP, extra_ok: Callable[[jax.Array], jax.Array] | None = None):
   """Newton / DLS projection of one configuration onto ``f(q) = 0``.
 
   `fj(q) -> (f (m,), J (m, n))`. q (n,) -> (q_proj (n,), ok bool, |f| float). Steps are

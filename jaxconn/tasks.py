@@ -273,7 +273,8 @@ class Task:
   def in_limits(self, q: jax.Array) -> jax.Array:
     return jnp.all(q >= self.lower) & jnp.all(q <= self.upper)
 
-  def project(self, q: jax.Array, tol: float = 1e-4, max_iters: int = 50, damping: float = 1e-6):
+  def project(self, q: jax.Array, tol: float = 1e-4, max_iters: int = 50,
+              damping: float = cons.PROJECT_DAMPING):
     """Projects q (n,) onto the manifold -> (q (n,), ok, |f|); ok includes limits + side check."""
     return cons.project(self.residual_and_jacobian, q, self.lower, self.upper, tol=tol,
                         max_iters=max_iters, damping=damping, extra_ok=self.side_ok)

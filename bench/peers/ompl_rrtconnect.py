@@ -64,6 +64,7 @@ if str(ROOT) not in sys.path:
   sys.path.insert(0, str(ROOT))
 # pylint: disable=wrong-import-position
 from jaxconn import bench  # noqa: E402
+from jaxconn import constraints as _cons  # noqa: E402
 
 PLANNER = "ompl"
 
@@ -78,8 +79,8 @@ class OmplSettings:
   range: float = 0.0           # RRTConnect range (0: OMPL's default)
   project_tol: float = 0.5e-3  # Constraint tolerance (= planning.tasks' project_tol)
   max_iters: int = 50          # Newton steps of a projection
-  project_damping: float = 1e-6  # DLS damping of a projection step (constraints.project's)
-  project_max_step: float = 0.5  # inf-norm clip of a projection step (constraints.project's)
+  project_damping: float = _cons.PROJECT_DAMPING  # DLS damping of a projection step
+  project_max_step: float = _cons.PROJECT_MAX_STEP  # inf-norm clip of a projection step (rad)
   simplify_s: float = 2.0      # shortcutting budget after a solve (0: none)
   intermediate: bool = True    # RRTConnect keeps the valid geodesic states of an extension
   callbacks: str = "mujoco"    # 'mujoco' (C API + NumPy) or 'jax' (jitted)
