@@ -82,9 +82,24 @@ def _chunk_fn(task, mode: str, chunk: int, restarts: int, tol: float, max_iters:
   from the key on every device, then sharded over ``mesh`` (None: all visible
   devices, see ``jaxconn.sharding``): each device solves, checks and takes the
   null spaces of its slice. Samples are independent, so the chunk is bitwise
-  the single-device chunk.
+  the single-device chunk. The function is cached by its settings, so a
+  process that generates (or resumes) the same kind of dataset again reuses
+  the compiled chunk instead of compiling it anew.
   """
   mesh = sharding.batch_mesh() if mesh is None else mesh
+  key = (task, mode, int(chunk), int(restarts), float(tol), int(max_iters), float(limit_margin),
+         tuple(d.id for d in mesh.devices.flat), tuple(mesh.axis_names))
+  if key not in _CHUNK_FNS:
+    if len(_CHUNK_FNS) >= 16:
+      _CHUNK_FNS.pop(next(iter(_CHUNK_FNS)))
+    _CHUNK_FNS[key] = _make_chunk_fn(task, mode, chunk, restarts, tol, max_iters, limit_margin, mesh)
+  return _CHUNK_FNS[key]
+
+
+_CHUNK_FNS: dict = {}  # settings + mesh devices -> jitted chunk function (the oldest goes first)
+
+
+def _make_chunk_fn(task, mode, chunk, restarts, tol, max_iters, limit_margin, mesh):
   lower, upper = jnp.asarray(task.lower), jnp.asarray(task.upper)
 
   def check(q, keep):  # q (R, n), keep (R,) -> q, keep & valid, nullspace

@@ -8,7 +8,9 @@ import pytest
 
 from jaxconn import data, tasks
 
-CFG = dict(num_samples=48, chunk_size=64, restarts=4, max_iters=100)
+# One chunk of 256 IK attempts gives 47 samples for seed 1, so 48 need two chunks (resume
+# computes the second); the limit-margin test below reuses the same compiled chunk function.
+CFG = dict(num_samples=48, chunk_size=256, restarts=4, max_iters=100)
 
 
 @pytest.fixture(scope="module")
@@ -48,7 +50,7 @@ def test_same_seed_same_file_and_resume(dataset, tmp_path):
   again.unlink()
   # Pretend the first chunk was finished by an earlier run.
   import jax
-  q, keep, ns = data._chunk_fn(tasks.get_task("fixed_orientation"), "ik", 64, 4, 1e-4, 100,
+  q, keep, ns = data._chunk_fn(tasks.get_task("fixed_orientation"), "ik", 256, 4, 1e-4, 100,
                                limit_margin=data.DEFAULTS["limit_margin"])(
       jax.random.fold_in(jax.random.PRNGKey(1), 0))
   keep = np.asarray(keep)

@@ -13,11 +13,17 @@ from jaxconn import ik, tasks
 def test_reachable_poses_are_solved(name, n_poses):
   task = tasks.get_task(name)
   q0 = task.random_q(jax.random.PRNGKey(3), (256,))
-  qp, ok, _ = jax.jit(jax.vmap(task.project))(q0)
-  valid = np.asarray(ok & jax.vmap(task.is_valid)(qp))
+
+  @jax.jit  # one compilation for the three (run eagerly, is_valid alone took 10 s)
+  def reference(q0):
+    qp, ok, _ = jax.vmap(task.project)(q0)
+    return qp, ok & jax.vmap(task.is_valid)(qp), jax.vmap(task.object_pose)(qp)
+
+  qp, valid, (pos, mat) = reference(q0)
+  valid = np.asarray(valid)
   q_ref = np.asarray(qp)[valid][:n_poses]
   assert len(q_ref) == n_poses
-  pos, mat = jax.vmap(task.object_pose)(jnp.asarray(q_ref))
+  pos, mat = np.asarray(pos)[valid][:n_poses], np.asarray(mat)[valid][:n_poses]
   qs, keep, err = ik.solve_batch(task, jax.random.PRNGKey(4), pos, mat, restarts=64, max_iters=200)
   keep = np.asarray(keep)
   assert keep.any(axis=1).mean() >= 0.9
