@@ -23,6 +23,7 @@ stopped and the final file is the same as an uninterrupted run's. The result is 
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
 import os
@@ -87,18 +88,11 @@ def _chunk_fn(task, mode: str, chunk: int, restarts: int, tol: float, max_iters:
   the compiled chunk instead of compiling it anew.
   """
   mesh = sharding.batch_mesh() if mesh is None else mesh
-  key = (task, mode, int(chunk), int(restarts), float(tol), int(max_iters), float(limit_margin),
-         tuple(d.id for d in mesh.devices.flat), tuple(mesh.axis_names))
-  if key not in _CHUNK_FNS:
-    if len(_CHUNK_FNS) >= 16:
-      _CHUNK_FNS.pop(next(iter(_CHUNK_FNS)))
-    _CHUNK_FNS[key] = _make_chunk_fn(task, mode, chunk, restarts, tol, max_iters, limit_margin, mesh)
-  return _CHUNK_FNS[key]
+  return _make_chunk_fn(task, mode, int(chunk), int(restarts), float(tol), int(max_iters),
+                        float(limit_margin), mesh)
 
 
-_CHUNK_FNS: dict = {}  # settings + mesh devices -> jitted chunk function (the oldest goes first)
-
-
+@functools.lru_cache(maxsize=16)  # as train._cached_train_step: equal meshes hash equal
 def _make_chunk_fn(task, mode, chunk, restarts, tol, max_iters, limit_margin, mesh):
   lower, upper = jnp.asarray(task.lower), jnp.asarray(task.upper)
 
