@@ -181,3 +181,46 @@ def test_newton_project_is_cbirrts_projection(tmp_path):
   for (q, _), q_r in zip(out, q_ref):
     assert np.linalg.norm(mj.residual(q)) <= settings.project_tol
     np.testing.assert_allclose(q, q_r, atol=1e-3)
+
+
+def _circle_fj(q):
+  """The unit circle in the plane: f = |q|^2 - 1 (hand-checkable geodesics)."""
+  return np.array([q @ q - 1.0]), 2.0 * q[None, :]
+
+
+@pytest.mark.parametrize("target, end", [
+    ((0.0, 1.0), "reached"),       # a quarter turn: the projected walk gets there
+    ((-1.0, 0.0), "no_progress"),  # the antipode: the first step projects back onto the start
+    ((0.0, 0.5), "no_progress"),   # off the manifold: it stalls at (0, 1), 0.5 away
+])
+def test_traverse_manifold_hand_cases(target, end):
+  settings = peer.OmplSettings(delta=0.05, project_tol=1e-9)
+  got, walk = peer.traverse_manifold(_circle_fj, np.array([1.0, 0.0]), np.array(target), settings)
+  assert got == end
+  np.testing.assert_allclose(np.linalg.norm(walk, axis=1), 1.0, atol=1e-8)  # on the circle
+  steps = np.linalg.norm(np.diff(walk, axis=0), axis=1)
+  assert (steps <= 2 * settings.delta).all()
+  if target == (0.0, 1.0):  # ~ (pi/2) / delta steps, ending within delta of the target
+    assert np.linalg.norm(walk[-1] - target) <= settings.delta
+    assert abs(len(walk) - np.pi / 2 / 0.05) < 4
+  if target == (-1.0, 0.0):
+    assert len(walk) == 1
+  if target == (0.0, 0.5):
+    np.testing.assert_allclose(walk[-1], [0.0, 1.0], atol=0.05)
+
+
+@pytest.mark.skipif(not HAVE_OMPL, reason="ompl not installed (pip install -e '.[peers]')")
+def test_extension_walks_match_ompls_interpolate(tmp_path):
+  """geodesic_walks' replay ends "reached" exactly when OMPL's own
+  ConstrainedStateSpace::interpolate moves RRTConnect's extension off the root."""
+  task = tasks.get_task("fixed_orientation")
+  xml = task.export_xml(tmp_path / "far.xml", obstacles=FAR)
+  fns = peer.MujocoFns(task, xml, ptasks.DEFAULT_MARGIN)
+  root = _manifold_points(task, 1, seed=5)[0]
+  res = peer.geodesic_walks(task, fns, root, 6, peer.OmplSettings(delta=0.05), seed=0)
+  moved = [r["ompl_moved"] for r in res["rows"]]
+  reached = [r["replay_end"] == "reached" for r in res["rows"]]
+  assert moved == reached and res["summary"]["replay_agrees"] == 6
+  assert any(moved) and not all(moved), moved  # both outcomes occur with this seed
+  for r in res["rows"]:
+    assert (r["replay_remaining"] <= 0.05) == (r["replay_end"] == "reached")

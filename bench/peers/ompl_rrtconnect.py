@@ -3,6 +3,7 @@ r"""OMPL peer: the benchmark's queries planned by OMPL's constrained RRTConnect.
     python bench/peers/ompl_rrtconnect.py --task fixed_orientation --scenes 10 \
         --time-limit 60 --out results/cpu_reduced [--strategy random,joint,feature] \
         [--checkpoint runs/{task}] [--callbacks mujoco|jax] [--measure-callbacks]
+    python bench/peers/ompl_rrtconnect.py --task triple --scenes 3 --walks 8 --out DIR
 
 Needs the optional extra ``pip install -e ".[peers]"`` (``ompl>=2.0.1``).
 
@@ -44,6 +45,13 @@ recorded as ``batch.postprocess_s``) and interpolated along the projected
 geodesics to about ``delta`` between waypoints, then re-checked (``--check``
 paths per strategy) with ``jaxconn.planning.check.PathChecker``. ``write_tables``
 then shows OMPL beside CBiRRT in table1.md / table2.md.
+
+``--walks N`` plans nothing: from each query's start it draws N samples the way OMPL's
+sampler does and runs the extension step RRTConnect takes toward each one
+(``ConstrainedStateSpace::interpolate``, which keeps nothing unless the whole projected walk
+to the sample ends within ``delta`` of it), next to a NumPy replay of that walk
+(``traverse_manifold``) that says how it ended: the measurement behind OMPL's trees staying
+at their roots on the closed chains (``<out>/<task>/ompl_walks.json``).
 """
 
 from __future__ import annotations
@@ -75,7 +83,7 @@ class OmplSettings:
   planner: str = "RRTConnect"
   space: str = "ProjectedStateSpace"
   delta: float = 0.01          # geodesic step between checked states (rad)
-  lam: float = 5.0             # geodesic length <= lam * distance; step <= lam * delta
+  lam: float = 5.0             # ConstrainedStateSpace lambda (its projected walk caps a step at 2 delta)
   range: float = 0.0           # RRTConnect range (0: OMPL's default)
   project_tol: float = 0.5e-3  # Constraint tolerance (= planning.tasks' project_tol)
   max_iters: int = 50          # Newton steps of a projection
@@ -315,20 +323,10 @@ def _state_array(state, n: int) -> np.ndarray:
   return np.fromiter((state[i] for i in range(n)), np.float64, n)
 
 
-def plan_query(task, fns, start, goal, time_limit: float, settings: OmplSettings,
-               seed: int | None = None) -> dict:
-  """Plans one query -> {status (cbirrt.Status name), success, time_s, iterations,
-  steps, path (L, n) float64 or (0, n), postprocess_s}."""
+def build_space(task, fns, settings: OmplSettings) -> types.SimpleNamespace:
+  """The task's ``ProjectedStateSpace`` + ``ConstrainedSpaceInformation`` (validity: ``fns``)
+  -> namespace(css, csi, constraint); keep it alive while OMPL uses the space."""
   import ompl.base as ob
-  import ompl.geometric as og
-  import ompl.util as ou
-
-  ou.setLogLevel(ou.LOG_WARN)
-  if seed is not None and not _SEEDED:
-    # OMPL takes one seed per process, before its first sampler: later queries
-    # continue that stream (deterministic for the same query order).
-    ou.RNG.setSeed(int(seed))
-    _SEEDED.append(seed)
   n, m = task.n, task.m
 
   class TaskConstraint(ob.Constraint):
@@ -361,6 +359,25 @@ def plan_query(task, fns, start, goal, time_limit: float, settings: OmplSettings
   css.setLambda(settings.lam)
   csi = ob.ConstrainedSpaceInformation(css)
   csi.setStateValidityChecker(lambda s: fns.valid(_state_array(s, n)))
+  return types.SimpleNamespace(css=css, csi=csi, constraint=constraint, ambient=rv)
+
+
+def plan_query(task, fns, start, goal, time_limit: float, settings: OmplSettings,
+               seed: int | None = None) -> dict:
+  """Plans one query -> {status (cbirrt.Status name), success, time_s, iterations,
+  steps, path (L, n) float64 or (0, n), postprocess_s}."""
+  import ompl.base as ob
+  import ompl.geometric as og
+  import ompl.util as ou
+
+  ou.setLogLevel(ou.LOG_WARN)
+  if seed is not None and not _SEEDED:
+    # OMPL takes one seed per process, before its first sampler: later queries
+    # continue that stream (deterministic for the same query order).
+    ou.RNG.setSeed(int(seed))
+    _SEEDED.append(seed)
+  space = build_space(task, fns, settings)
+  n, css, csi = task.n, space.css, space.csi
   ss = og.SimpleSetup(csi)
   s0, s1 = css.allocState(), css.allocState()
   s0.copy(np.asarray(start, np.float64).tolist())
@@ -395,6 +412,148 @@ def plan_query(task, fns, start, goal, time_limit: float, settings: OmplSettings
   out.update(success=True, status="SOLVED", time_s=time_s, path=q,
              postprocess_s=time.perf_counter() - t0)
   return out
+
+
+# ------------------------------------------------------ extension walks ---
+
+WALK_ENDS = ("reached", "projection_failed", "deviated", "no_progress")
+
+
+def traverse_manifold(fj, start: np.ndarray, target: np.ndarray, settings: OmplSettings,
+                      max_steps: int = 100_000) -> tuple[str, np.ndarray]:
+  """``ProjectedStateSpace::traverseManifold(from, to, interpolate=true)`` of OMPL 1.6 / 2.0,
+  replayed in NumPy with the peer's projection -> (how it ended, the walk (L, n)).
+
+  Steps of ``delta`` along the straight line to ``target``, each projected; it ends
+  "projection_failed", "deviated" (a projected step longer than 2 delta), "no_progress" (no
+  closer to ``target`` than before the step) or "reached" (within ``delta``: OMPL's only
+  success). Validity is not checked (``interpolate=true``, the path RRTConnect's extension
+  takes through ``ConstrainedStateSpace::interpolate``).
+  """
+  delta = settings.delta
+  prev = np.asarray(start, np.float64)
+  walk = [prev]
+  dist = float(np.linalg.norm(target - prev))
+  for _ in range(max_steps):
+    if dist <= delta:
+      return "reached", np.stack(walk)
+    q, ok = newton_project(fj, prev + (target - prev) * (delta / dist), settings)
+    if not ok:
+      return "projection_failed", np.stack(walk)
+    if np.linalg.norm(q - prev) > 2.0 * delta:
+      return "deviated", np.stack(walk)
+    new = float(np.linalg.norm(target - q))
+    if new >= dist:
+      return "no_progress", np.stack(walk)
+    dist, prev = new, q
+    walk.append(q)
+  raise RuntimeError(f"traverse_manifold: no end after {max_steps} steps")
+
+
+def geodesic_walks(task, fns, root: np.ndarray, num: int, settings: OmplSettings,
+                   seed: int = 0) -> dict:
+  """OMPL's extension step, measured on one tree root -> summary + one row per walk.
+
+  RRTConnect extends toward a sample of the space's sampler (``ProjectedStateSampler``:
+  uniform in the bounds, then ``project``, kept whether or not that converged; drawn here
+  with NumPy, ``seed``) by ``ConstrainedStateSpace::interpolate(node, sample, range / d)``,
+  which walks the projected geodesic from the node all the way toward the sample and, unless
+  the walk ends within ``delta`` of it, returns the node itself: RRTConnect's
+  ``equalStates(node, new)`` test then calls the extension TRAPPED and the tree does not
+  grow. Each step is run by OMPL itself (``interpolate`` with RRTConnect's default range,
+  0.2 x the space's extent, unless ``settings.range``; "moved" = RRTConnect would go on to
+  check the motion) and replayed by ``traverse_manifold`` for how the walk ended and how
+  far from the sample.
+  """
+  space = build_space(task, fns, settings)
+  css = space.css
+  css.setup()
+  max_d = settings.range if settings.range > 0 else 0.2 * css.getMaximumExtent()
+  rng = np.random.default_rng(seed)
+  lo, hi = np.asarray(task.lower, np.float64), np.asarray(task.upper, np.float64)
+  root = np.asarray(root, np.float64)
+  s0, s1, new = css.allocState(), css.allocState(), css.allocState()
+  s0.copy(root.tolist())
+  rows = []
+  for _ in range(int(num)):
+    sample, on_manifold = newton_project(fns.residual_and_jacobian, rng.uniform(lo, hi), settings)
+    s1.copy(sample.tolist())
+    d = float(np.linalg.norm(sample - root))
+    calls0 = fns.calls["jacobian"]  # one per projection step
+    t0 = time.perf_counter()
+    if d > max_d:
+      css.interpolate(s0, s1, max_d / d, new)
+      moved = not css.equalStates(s0, new)
+    else:  # RRTConnect goes straight to checking the motion to the sample
+      moved = True
+    seconds = time.perf_counter() - t0
+    evaluations = fns.calls["jacobian"] - calls0
+    end, walk = traverse_manifold(fns.residual_and_jacobian, root, sample, settings)
+    rows.append({"sample_distance": d, "sample_on_manifold": bool(on_manifold),
+                 "ompl_moved": bool(moved), "seconds": seconds,
+                 "projection_steps": int(evaluations), "replay_end": end,
+                 "replay_states": len(walk),
+                 "replay_walked": float(np.linalg.norm(np.diff(walk, axis=0), axis=-1).sum()),
+                 "replay_remaining": float(np.linalg.norm(sample - walk[-1]))})
+  summary = {
+      "walks": len(rows), "delta": settings.delta, "range": max_d,
+      "samples_on_manifold": int(sum(r["sample_on_manifold"] for r in rows)),
+      "ompl_moved": int(sum(r["ompl_moved"] for r in rows)),
+      "replay_ends": {e: sum(r["replay_end"] == e for r in rows) for e in WALK_ENDS},
+      "replay_agrees": int(sum((r["replay_end"] == "reached") == r["ompl_moved"]
+                               for r in rows)),
+      "mean_sample_distance": float(np.mean([r["sample_distance"] for r in rows])),
+      "mean_walked": float(np.mean([r["replay_walked"] for r in rows])),
+      "mean_remaining": float(np.mean([r["replay_remaining"] for r in rows])),
+      "mean_walk_s": float(np.mean([r["seconds"] for r in rows])),
+      "mean_walk_projection_steps": float(np.mean([r["projection_steps"] for r in rows])),
+  }
+  return {"summary": summary, "rows": rows}
+
+
+def run_walks(task_name: str, *, num_scenes: int, walks: int, out: str | os.PathLike,
+              settings: OmplSettings = OmplSettings(), strategy: str = "joint", seed: int = 0,
+              checkpoint: str = "runs/{task}", scenes_path: str | None = None,
+              log=print) -> dict:
+  """``geodesic_walks`` from the start of each of the first ``num_scenes`` queries of
+  ``strategy`` (the benchmark's pairs) -> the record written to
+  ``<out>/<task>/ompl_walks.json``."""
+  from jaxconn import tasks
+  from jaxconn.planning import tasks as ptasks
+  out = pathlib.Path(out)
+  task = tasks.get_task(task_name)
+  scenes = bench.load_scenes(task_name, scenes_path)
+  todo = [bench.Query(i, strategy) for i in range(min(int(num_scenes), len(scenes.obstacles)))]
+  prep = bench.prepare_queries(task, scenes, todo, {strategy: {"queries": {}}}, out,
+                               ptasks.task_fns(task), seed=seed, checkpoint=checkpoint,
+                               train_arg=None, log=log)
+  record = {"task": task_name, "strategy": strategy, "settings": dataclasses.asdict(settings),
+            "walks_per_root": int(walks), "seed": int(seed), "environment": bench.environment(),
+            "scenes": {}}
+  record["environment"].update(_ompl_versions())
+  for q in todo:
+    if q.start_index < 0:
+      continue
+    fns = make_fns(settings.callbacks, task, prep.xml[q.scene], scenes.obstacles[q.scene],
+                   ptasks.DEFAULT_MARGIN)
+    res = geodesic_walks(task, fns, prep.start_q[prep.row[q.scene], q.start_index], walks,
+                         settings, seed=seed + q.scene)
+    record["scenes"][str(q.scene)] = res
+    sm = res["summary"]
+    log(f"[ompl walks] {task_name} scene {q.scene}: {sm['ompl_moved']}/{sm['walks']} extensions "
+        f"moved; ends {sm['replay_ends']}; samples on the manifold {sm['samples_on_manifold']}; "
+        f"{sm['mean_walk_s']:.2f} s and {sm['mean_walk_projection_steps']:.0f} projection "
+        f"steps per walk")
+  rows = [r for sc in record["scenes"].values() for r in sc["rows"]]
+  if rows:
+    record["total"] = {
+        "walks": len(rows), "ompl_moved": sum(r["ompl_moved"] for r in rows),
+        "samples_on_manifold": sum(r["sample_on_manifold"] for r in rows),
+        "replay_ends": {e: sum(r["replay_end"] == e for r in rows) for e in WALK_ENDS},
+        "replay_agrees": sum((r["replay_end"] == "reached") == r["ompl_moved"] for r in rows),
+        "mean_walk_s": float(np.mean([r["seconds"] for r in rows]))}
+  bench._write_json(out / task_name / "ompl_walks.json", record)
+  return record
 
 
 # ------------------------------------------------------------- benchmark ---
@@ -516,6 +675,9 @@ def main(argv: Sequence[str] | None = None) -> int:
   p.add_argument("--delta", type=float, default=0.01,
                  help="geodesic step between checked states (rad)")
   p.add_argument("--simplify", type=float, default=2.0, help="shortcutting seconds (0: none)")
+  p.add_argument("--walks", type=int, default=0, metavar="N",
+                 help="instead of planning: N extension walks of OMPL's RRTConnect from each "
+                      "query's start (why its trees stay at their roots; <out>/<task>/ompl_walks.json)")
   p.add_argument("--measure-callbacks", action="store_true",
                  help="print the cost per callback call (mujoco vs jax) and exit")
   args = p.parse_args(argv)
@@ -525,6 +687,12 @@ def main(argv: Sequence[str] | None = None) -> int:
                           intermediate=not args.no_intermediate, callbacks=args.callbacks)
   if args.measure_callbacks:
     _print_callback_costs(tasks_, args.out)
+    return 0
+  if args.walks > 0:
+    for t in tasks_:
+      run_walks(t, num_scenes=args.scenes, walks=args.walks, out=args.out, settings=settings,
+                strategy=strategies[0], seed=args.seed, checkpoint=args.checkpoint,
+                scenes_path=args.scenes_path)
     return 0
   for t in tasks_:
     try:
