@@ -216,11 +216,14 @@ def test_extension_walks_match_ompls_interpolate(tmp_path):
   task = tasks.get_task("fixed_orientation")
   xml = task.export_xml(tmp_path / "far.xml", obstacles=FAR)
   fns = peer.MujocoFns(task, xml, ptasks.DEFAULT_MARGIN)
-  root = _manifold_points(task, 1, seed=5)[0]
-  res = peer.geodesic_walks(task, fns, root, 6, peer.OmplSettings(delta=0.05), seed=0)
+  pts = _manifold_points(task, 9, seed=5)
+  root, targets = pts[0], pts[1:]
+  res = peer.geodesic_walks(task, fns, root, len(targets), peer.OmplSettings(delta=0.05),
+                            targets=targets)
   moved = [r["ompl_moved"] for r in res["rows"]]
   reached = [r["replay_end"] == "reached" for r in res["rows"]]
-  assert moved == reached and res["summary"]["replay_agrees"] == 6
-  assert any(moved) and not all(moved), moved  # both outcomes occur with this seed
+  assert moved == reached and res["summary"]["replay_agrees"] == len(targets)
+  assert any(moved) and not all(moved), moved  # both outcomes occur among these targets
   for r in res["rows"]:
     assert (r["replay_remaining"] <= 0.05) == (r["replay_end"] == "reached")
+    assert r["sample_on_manifold"]

@@ -323,6 +323,16 @@ def _state_array(state, n: int) -> np.ndarray:
   return np.fromiter((state[i] for i in range(n)), np.float64, n)
 
 
+def _seed_ompl(seed: int | None):
+  import ompl.util as ou
+  ou.setLogLevel(ou.LOG_WARN)
+  if seed is not None and not _SEEDED:
+    # OMPL takes one seed per process, before its first sampler: later queries
+    # continue that stream (deterministic for the same query order).
+    ou.RNG.setSeed(int(seed))
+    _SEEDED.append(seed)
+
+
 def build_space(task, fns, settings: OmplSettings) -> types.SimpleNamespace:
   """The task's ``ProjectedStateSpace`` + ``ConstrainedSpaceInformation`` (validity: ``fns``)
   -> namespace(css, csi, constraint); keep it alive while OMPL uses the space."""
@@ -368,14 +378,8 @@ def plan_query(task, fns, start, goal, time_limit: float, settings: OmplSettings
   steps, path (L, n) float64 or (0, n), postprocess_s}."""
   import ompl.base as ob
   import ompl.geometric as og
-  import ompl.util as ou
 
-  ou.setLogLevel(ou.LOG_WARN)
-  if seed is not None and not _SEEDED:
-    # OMPL takes one seed per process, before its first sampler: later queries
-    # continue that stream (deterministic for the same query order).
-    ou.RNG.setSeed(int(seed))
-    _SEEDED.append(seed)
+  _seed_ompl(seed)
   space = build_space(task, fns, settings)
   n, css, csi = task.n, space.css, space.csi
   ss = og.SimpleSetup(csi)
@@ -451,33 +455,39 @@ def traverse_manifold(fj, start: np.ndarray, target: np.ndarray, settings: OmplS
 
 
 def geodesic_walks(task, fns, root: np.ndarray, num: int, settings: OmplSettings,
-                   seed: int = 0) -> dict:
+                   seed: int = 0, targets: np.ndarray | None = None) -> dict:
   """OMPL's extension step, measured on one tree root -> summary + one row per walk.
 
-  RRTConnect extends toward a sample of the space's sampler (``ProjectedStateSampler``:
-  uniform in the bounds, then ``project``, kept whether or not that converged; drawn here
-  with NumPy, ``seed``) by ``ConstrainedStateSpace::interpolate(node, sample, range / d)``,
+  RRTConnect extends toward a sample of the space's own sampler (OMPL's
+  ``ProjectedStateSampler``, drawn here through ``allocStateSampler``: uniform in the bounds,
+  ``project``, and in ompl 2.0.1 clamped back into the bounds, so that a projection which
+  left the joint limits gives a sample off the manifold) by
+  ``ConstrainedStateSpace::interpolate(node, sample, range / d)``,
   which walks the projected geodesic from the node all the way toward the sample and, unless
   the walk ends within ``delta`` of it, returns the node itself: RRTConnect's
   ``equalStates(node, new)`` test then calls the extension TRAPPED and the tree does not
   grow. Each step is run by OMPL itself (``interpolate`` with RRTConnect's default range,
   0.2 x the space's extent, unless ``settings.range``; "moved" = RRTConnect would go on to
   check the motion) and replayed by ``traverse_manifold`` for how the walk ended and how
-  far from the sample.
+  far from the sample. ``targets`` (num, n), if given, replace the sampler's draws.
   """
+  _seed_ompl(seed)  # before the space's setup, which starts OMPL's RNG
   space = build_space(task, fns, settings)
   css = space.css
   css.setup()
   max_d = settings.range if settings.range > 0 else 0.2 * css.getMaximumExtent()
-  rng = np.random.default_rng(seed)
-  lo, hi = np.asarray(task.lower, np.float64), np.asarray(task.upper, np.float64)
+  sampler = css.allocStateSampler()
   root = np.asarray(root, np.float64)
   s0, s1, new = css.allocState(), css.allocState(), css.allocState()
   s0.copy(root.tolist())
   rows = []
-  for _ in range(int(num)):
-    sample, on_manifold = newton_project(fns.residual_and_jacobian, rng.uniform(lo, hi), settings)
-    s1.copy(sample.tolist())
+  for k in range(int(num)):
+    if targets is None:
+      sampler.sampleUniform(s1)
+    else:
+      s1.copy(np.asarray(targets[k], np.float64).tolist())
+    sample = _state_array(s1, task.n)
+    on_manifold = float(np.linalg.norm(fns.residual(sample))) <= settings.project_tol
     d = float(np.linalg.norm(sample - root))
     calls0 = fns.calls["jacobian"]  # one per projection step
     t0 = time.perf_counter()
@@ -537,7 +547,7 @@ def run_walks(task_name: str, *, num_scenes: int, walks: int, out: str | os.Path
     fns = make_fns(settings.callbacks, task, prep.xml[q.scene], scenes.obstacles[q.scene],
                    ptasks.DEFAULT_MARGIN)
     res = geodesic_walks(task, fns, prep.start_q[prep.row[q.scene], q.start_index], walks,
-                         settings, seed=seed + q.scene)
+                         settings, seed=seed + 1)
     record["scenes"][str(q.scene)] = res
     sm = res["summary"]
     log(f"[ompl walks] {task_name} scene {q.scene}: {sm['ompl_moved']}/{sm['walks']} extensions "
