@@ -7,7 +7,8 @@ tables / low boxes) plus `tasks.NUM_OBSTACLES` = 3 random axis-aligned boxes, a 
 goal pose of the held object, and for each of them the candidate set: the distinct IK
 solutions from ``attempts`` random seeds (default 100, `ik.solve_pose`) that lie within the
 joint limits, satisfy the constraint (residual < 1e-4), pass the orientation side check and
-are free of self- and scene collisions with a margin of `MARGIN` IN THAT SCENE.
+are free of self- and scene collisions with a margin of `MARGIN` IN THAT SCENE (the
+planner's 5 mm, so `jaxconn.bench` can plan every stored candidate).
 
 Sampling (all ranges are `SCENE_SPECS`, per task):
 - ``places``: pose ranges of the held object. Start and goal are two DIFFERENT places drawn
@@ -87,10 +88,15 @@ from jaxconn import data as data_lib
 from jaxconn import ik as ik_lib
 from jaxconn import kinematics as kin
 from jaxconn import tasks as tasks_lib
+from jaxconn.planning import tasks as _ptasks
 
 FORMAT_VERSION = 1
 MIN_CANDIDATES = 2       # per side; fewer -> the scene is resampled
-MARGIN = 1e-3            # collision margin (m) of the candidates (MuJoCo sees ncon == 0)
+# Collision margin (m) of the candidates: the planner's own (planning.tasks.DEFAULT_MARGIN), so
+# that every stored candidate passes its start / goal check. (Until session 10 it was 1 mm: in
+# 5-8 of the 100 scenes per task every candidate of one side sat 1-5 mm from a box, so those
+# scenes had nothing to plan.)
+MARGIN = _ptasks.DEFAULT_MARGIN
 OBJECT_CLEARANCE = 0.02  # held object at start / goal vs any box (m)
 MAX_TRIES = 200          # attempts per scene before giving up with an error
 BATCH_SCENES = 8         # scenes per jitted IK call (2 poses each)

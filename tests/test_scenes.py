@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 from jaxconn import scenes, tasks
+from jaxconn.planning import tasks as ptasks
 
 TASK = "dual_fixed"
 KW = dict(num=2, seed=3, attempts=24, progress=False, batch_scenes=2, max_iters=100)
@@ -39,6 +40,8 @@ def test_candidates_valid_in_their_scene_with_mujoco(generated):
   s = generated
   for i in range(len(s)):
     model = task.mj_model(obstacles=s.obstacles_for(i), layers=("mount", "scene"))
+    # MuJoCo reports a contact for any checked pair closer than the margin: none within 5 mm.
+    model.geom_margin[:] = scenes.MARGIN
     data = mujoco.MjData(model)
     for cands, pos, mat in ((s.start_candidates(i), s.start_pos[i], s.start_mat[i]),
                             (s.goal_candidates(i), s.goal_pos[i], s.goal_mat[i])):
@@ -117,6 +120,22 @@ def test_packaged_scenes(name):
   assert np.all(s.num_candidates() >= scenes.MIN_CANDIDATES)
   spec = scenes.SCENE_SPECS[name]
   assert np.all(_place_index(spec, s.start_pos) != _place_index(spec, s.goal_pos))
+  assert s.margin == ptasks.DEFAULT_MARGIN == scenes.MARGIN
+
+
+@pytest.mark.parametrize("name", ["fixed_orientation", "tocabi_dual"])
+def test_packaged_candidates_pass_the_planners_check(name):
+  """Every stored candidate of every packaged scene is one jaxconn.bench can plan from
+  (candidate_ok: limits, side check, 5 mm margin, residual), so no scene is lost to
+  "no candidates"."""
+  s = scenes.load_scenes(name)
+  task = s.task
+  ok_fn = ptasks.candidate_ok(task, ptasks.task_fns(task))
+  params = ptasks.stack_params([ptasks.scene_params(task, s.obstacles_for(i)) for i in range(len(s))])
+  for q, mask in ((s.start_q, s.start_mask), (s.goal_q, s.goal_mask)):
+    ok = np.asarray(ok_fn(np.asarray(q, np.float32), params))
+    bad = np.argwhere(np.asarray(mask) & ~ok)
+    assert len(bad) == 0, f"{len(bad)} stored candidates fail candidate_ok, e.g. (scene, k) {bad[:5].tolist()}"
 
 
 def test_packaged_triple_candidates_valid_with_mujoco():
