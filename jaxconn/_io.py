@@ -48,9 +48,16 @@ def load_record(path: pathlib.Path, fresh: dict, expect: dict, what: str,
   if any(rec.get(k) != v for k, v in expect.items()):
     raise error(f"{path} is not {what}")
   settings = fresh["settings"]
+  if "scenes" in settings and "scenes" not in rec["settings"]:
+    raise error(f"{path} was made before records named their scene files (fingerprint "
+                f"{settings['scenes']} now): if it was made with these scene files, add "
+                f"\"scenes\": \"{settings['scenes']}\" to its settings; else use another --out "
+                "(records of the v1 scenes: --scenes-path results/scenes_v1)")
   if rec["settings"] != settings:
     diff = {k: (rec["settings"].get(k), v) for k, v in settings.items()
             if rec["settings"].get(k) != v}
-    raise error(f"{path} was made with other settings {diff} (old, new): use another "
+    hint = (" (other scene files: pass the ones it was made with, e.g. --scenes-path "
+            "results/scenes_v1 for records older than the v2 scenes)") if "scenes" in diff else ""
+    raise error(f"{path} was made with other settings {diff} (old, new){hint}: use another "
                 "--out or delete the record to start over")
   return rec

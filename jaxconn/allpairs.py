@@ -278,7 +278,8 @@ def run(task_name: str, *, num_scenes: int = 10, time_limit: float = 10.0,
   settings = {"time_limit": float(time_limit), "max_iters": max_iters,
               "max_candidates": int(max_candidates), "seed": int(seed),
               "batch_scenes": int(batch_scenes), "tol": ptasks.DEFAULT_TOL,
-              "margin": ptasks.DEFAULT_MARGIN, "planner_config": dataclasses.asdict(cfg)}
+              "margin": ptasks.DEFAULT_MARGIN, "planner_config": dataclasses.asdict(cfg),
+              "scenes": bench.scenes_id(scenes)}
   path = record_path(out, task_name)
   rec = _load_record(path, task_name, settings)
   env = bench.environment()

@@ -36,7 +36,8 @@ Outputs under ``--out`` (default results/):
   success_rates.png                  bar chart of success rates
 
 Record (JSON): ``format`` 'jaxconn-bench', ``version``, ``task``,
-``planner``, ``strategy``, ``settings`` (must match on resume), ``environment``
+``planner``, ``strategy``, ``settings`` (must match on resume; ``settings.scenes`` is the
+scene files' fingerprint, ``Scenes.fingerprint``), ``environment``
 (device, versions, command) and ``queries``: scene index (str) -> {scene,
 success, status, time_s, iterations, steps, path_length, start_index,
 goal_index, num_start_candidates, num_goal_candidates, num_waypoints,
@@ -221,6 +222,13 @@ def load_scenes(task_name: str, path: str | None = None):
   return scenes_lib.load_scenes(task_name, path)
 
 
+def scenes_id(scenes) -> str | None:
+  """The scene set's fingerprint (``Scenes.fingerprint``; None for other scene objects):
+  records store it in their settings, so resuming on other scene files is an error."""
+  fp = getattr(scenes, "fingerprint", None)
+  return fp() if callable(fp) else None
+
+
 def _config_estimate(spec: str) -> str:
   """The runtime lines of a packaged config's docstring ('Full:' / 'Quick:')."""
   from jaxconn import config_utils
@@ -373,7 +381,7 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
   fns = ptasks.task_fns(task)
   settings = {"time_limit": float(time_limit), "seed": int(seed),
               "tol": ptasks.DEFAULT_TOL, "margin": ptasks.DEFAULT_MARGIN,
-              "planner_config": dataclasses.asdict(cfg)}
+              "planner_config": dataclasses.asdict(cfg), "scenes": scenes_id(scenes)}
   env = environment()
   records, heads = {}, {}
   for s in strategies:

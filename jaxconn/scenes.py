@@ -346,6 +346,17 @@ class Scenes:
     """Goal candidates (k_g, n) float32 of scene i."""
     return self.goal_q[i][self.goal_mask[i]]
 
+  def fingerprint(self) -> str:
+    """sha256 (first 16 hex digits) of the scene arrays and the task: benchmark records carry
+    it, so a record is never resumed on other scenes."""
+    import hashlib
+    h = hashlib.sha256(self.task_name.encode())
+    for k, a in sorted(self.arrays().items()):
+      a = np.ascontiguousarray(a)
+      h.update(f"{k}{a.dtype}{a.shape}".encode())
+      h.update(a.tobytes())
+    return h.hexdigest()[:16]
+
   def num_candidates(self) -> np.ndarray:
     """(S, 2) int: [start, goal] candidate counts per scene."""
     return np.stack([self.start_mask.sum(1), self.goal_mask.sum(1)], axis=1)

@@ -41,6 +41,10 @@ class StandInScenes:
   start_mask: np.ndarray
   goal_q: np.ndarray
   goal_mask: np.ndarray
+  fp: str = "stand-in"
+
+  def fingerprint(self) -> str:  # jaxconn.scenes.Scenes.fingerprint's role
+    return self.fp
 
   def export_xml(self, i, path):
     return tasks.get_task(self.task_name).export_xml(path, obstacles=self.obstacles[i])
@@ -245,10 +249,22 @@ def test_record_survives_partial_runs(tmp_path):
   bench.run_task(name, num_scenes=1, **kw)
   bench.run_task(name, num_scenes=2, **kw)
   assert calls == [2, 2]  # scene 0 then only scene 1
-  rec = json.loads(bench.record_path(tmp_path, name, "cbirrt", "joint").read_text())
+  path = bench.record_path(tmp_path, name, "cbirrt", "joint")
+  rec = json.loads(path.read_text())
   assert sorted(rec["queries"]) == ["0", "1"]
   assert {q["status"] for q in rec["queries"].values()} <= {"SOLVED", "TIMEOUT"}
+  assert rec["settings"]["scenes"] == scenes.fingerprint()
   assert not list(tmp_path.rglob("*.tmp"))
+
+  # Other scene files (another fingerprint) are refused, and so is a record without one.
+  other = dataclasses.replace(scenes, fp="another")
+  with pytest.raises(bench.BenchError, match="other scene files.*--scenes-path"):
+    bench.run_task(name, num_scenes=2, **{**kw, "scenes": other})
+  del rec["settings"]["scenes"]
+  path.write_text(json.dumps(rec))
+  with pytest.raises(bench.BenchError, match=f'before records named their scene files.*"scenes": "{scenes.fp}"'):
+    bench.run_task(name, num_scenes=2, **kw)
+  assert calls == [2, 2]
 
 
 def test_git_commit_marks_uncommitted_code(tmp_path):

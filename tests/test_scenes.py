@@ -1,5 +1,7 @@
 """Scenes: determinism, candidates checked with MuJoCo C in their scene, file round trip, errors."""
 
+import dataclasses
+
 import mujoco
 import numpy as np
 import pytest
@@ -21,6 +23,11 @@ def test_same_seed_same_scenes(generated):
   for name, a in generated.arrays().items():
     np.testing.assert_array_equal(getattr(again, name), a, err_msg=name)
   assert len(generated) == 2 and np.all(generated.num_candidates() >= scenes.MIN_CANDIDATES)
+  # The fingerprint benchmark records carry: equal for equal scenes, changed by one value.
+  assert again.fingerprint() == generated.fingerprint()
+  q = generated.start_q.copy()
+  q[0, 0, 0] = np.nextafter(q[0, 0, 0], np.float32(10))
+  assert dataclasses.replace(generated, start_q=q).fingerprint() != generated.fingerprint()
 
 
 def _tool_frames(model, data, task):

@@ -420,7 +420,7 @@ def plan_query(task, fns, start, goal, time_limit: float, settings: OmplSettings
 
 # ------------------------------------------------------ extension walks ---
 
-WALK_ENDS = ("reached", "projection_failed", "deviated", "no_progress")
+WALK_ENDS = ("reached", "projection_failed", "deviated", "no_progress", "step_cap")
 
 
 def traverse_manifold(fj, start: np.ndarray, target: np.ndarray, settings: OmplSettings,
@@ -431,7 +431,8 @@ def traverse_manifold(fj, start: np.ndarray, target: np.ndarray, settings: OmplS
   Steps of ``delta`` along the straight line to ``target``, each projected; it ends
   "projection_failed", "deviated" (a projected step longer than 2 delta), "no_progress" (no
   closer to ``target`` than before the step) or "reached" (within ``delta``: OMPL's only
-  success). Validity is not checked (``interpolate=true``, the path RRTConnect's extension
+  success); "step_cap" if it is still creeping closer after ``max_steps`` steps (OMPL's own
+  walk has no cap). Validity is not checked (``interpolate=true``, the path RRTConnect's extension
   takes through ``ConstrainedStateSpace::interpolate``).
   """
   delta = settings.delta
@@ -451,7 +452,7 @@ def traverse_manifold(fj, start: np.ndarray, target: np.ndarray, settings: OmplS
       return "no_progress", np.stack(walk)
     dist, prev = new, q
     walk.append(q)
-  raise RuntimeError(f"traverse_manifold: no end after {max_steps} steps")
+  return "step_cap", np.stack(walk)  # still creeping closer after max_steps: OMPL walks on
 
 
 def geodesic_walks(task, fns, root: np.ndarray, num: int, settings: OmplSettings,
@@ -538,7 +539,8 @@ def run_walks(task_name: str, *, num_scenes: int, walks: int, out: str | os.Path
                                ptasks.task_fns(task), seed=seed, checkpoint=checkpoint,
                                train_arg=None, log=log)
   record = {"task": task_name, "strategy": strategy, "settings": dataclasses.asdict(settings),
-            "walks_per_root": int(walks), "seed": int(seed), "environment": bench.environment(),
+            "walks_per_root": int(walks), "seed": int(seed), "scene_files": bench.scenes_id(scenes),
+            "environment": bench.environment(),
             "scenes": {}}
   record["environment"].update(_ompl_versions())
   for q in todo:
@@ -607,7 +609,8 @@ def run_task(task_name: str, *, strategies: Sequence[str] = bench.STRATEGIES,
   num = min(int(num_scenes), len(scenes.obstacles))
   rec_settings = {"time_limit": float(time_limit), "seed": int(seed),
                   "tol": ptasks.DEFAULT_TOL, "margin": ptasks.DEFAULT_MARGIN,
-                  "planner_config": dataclasses.asdict(settings)}
+                  "planner_config": dataclasses.asdict(settings),
+                  "scenes": bench.scenes_id(scenes)}
   env = bench.environment()
   env["command"] = " ".join(["python bench/peers/ompl_rrtconnect.py"] + sys.argv[1:]) \
       if sys.argv and sys.argv[0].endswith("ompl_rrtconnect.py") else env["command"]
