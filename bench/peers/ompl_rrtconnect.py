@@ -506,20 +506,24 @@ def geodesic_walks(task, fns, root: np.ndarray, num: int, settings: OmplSettings
                  "replay_states": len(walk),
                  "replay_walked": float(np.linalg.norm(np.diff(walk, axis=0), axis=-1).sum()),
                  "replay_remaining": float(np.linalg.norm(sample - walk[-1]))})
-  summary = {
-      "walks": len(rows), "delta": settings.delta, "range": max_d,
+  summary = {"delta": settings.delta, "range": max_d, **_walk_summary(rows)}
+  return {"summary": summary, "rows": rows}
+
+
+def _walk_summary(rows: list[dict]) -> dict:
+  """Counts and means over ``geodesic_walks`` rows (one root's, or a whole run's)."""
+  def mean(key):
+    return float(np.mean([r[key] for r in rows]))
+  return {
+      "walks": len(rows),
       "samples_on_manifold": int(sum(r["sample_on_manifold"] for r in rows)),
       "ompl_moved": int(sum(r["ompl_moved"] for r in rows)),
       "replay_ends": {e: sum(r["replay_end"] == e for r in rows) for e in WALK_ENDS},
-      "replay_agrees": int(sum((r["replay_end"] == "reached") == r["ompl_moved"]
-                               for r in rows)),
-      "mean_sample_distance": float(np.mean([r["sample_distance"] for r in rows])),
-      "mean_walked": float(np.mean([r["replay_walked"] for r in rows])),
-      "mean_remaining": float(np.mean([r["replay_remaining"] for r in rows])),
-      "mean_walk_s": float(np.mean([r["seconds"] for r in rows])),
-      "mean_walk_projection_steps": float(np.mean([r["projection_steps"] for r in rows])),
+      "replay_agrees": int(sum((r["replay_end"] == "reached") == r["ompl_moved"] for r in rows)),
+      "mean_sample_distance": mean("sample_distance"), "mean_walked": mean("replay_walked"),
+      "mean_remaining": mean("replay_remaining"), "mean_walk_s": mean("seconds"),
+      "mean_walk_projection_steps": mean("projection_steps"),
   }
-  return {"summary": summary, "rows": rows}
 
 
 def run_walks(task_name: str, *, num_scenes: int, walks: int, out: str | os.PathLike,
@@ -558,12 +562,7 @@ def run_walks(task_name: str, *, num_scenes: int, walks: int, out: str | os.Path
         f"steps per walk")
   rows = [r for sc in record["scenes"].values() for r in sc["rows"]]
   if rows:
-    record["total"] = {
-        "walks": len(rows), "ompl_moved": sum(r["ompl_moved"] for r in rows),
-        "samples_on_manifold": sum(r["sample_on_manifold"] for r in rows),
-        "replay_ends": {e: sum(r["replay_end"] == e for r in rows) for e in WALK_ENDS},
-        "replay_agrees": sum((r["replay_end"] == "reached") == r["ompl_moved"] for r in rows),
-        "mean_walk_s": float(np.mean([r["seconds"] for r in rows]))}
+    record["total"] = _walk_summary(rows)
   bench._write_json(out / task_name / "ompl_walks.json", record)
   return record
 
