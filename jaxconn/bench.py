@@ -303,12 +303,13 @@ def prepare_queries(task, scenes, todo: Sequence[Query], records: dict[str, dict
   pending = sorted({q.scene for q in todo})
   xml = {}
   for i in pending:
+    # Written every time (about 12 ms a scene): a file left by other scene files would
+    # otherwise be reused, and the records would point at the wrong obstacles.
     xml[i] = out / "scenes_xml" / f"{task.name}_{i}.xml"
-    if not xml[i].exists():
-      if hasattr(scenes, "export_xml"):
-        scenes.export_xml(i, xml[i])
-      else:
-        task.export_xml(xml[i], obstacles=np.asarray(scenes.obstacles[i]))
+    if hasattr(scenes, "export_xml"):
+      scenes.export_xml(i, xml[i])
+    else:
+      task.export_xml(xml[i], obstacles=np.asarray(scenes.obstacles[i]))
 
   # Candidates the planner accepts as start / goal.
   params = [ptasks.scene_params(task, np.asarray(scenes.obstacles[i])) for i in pending]

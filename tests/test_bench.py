@@ -9,6 +9,7 @@ GPU). Scenes come from a small stand-in with the arrays of ``jaxconn.scenes.Scen
 import dataclasses
 import json
 import os
+import pathlib
 import subprocess
 
 import jax
@@ -247,8 +248,13 @@ def test_record_survives_partial_runs(tmp_path):
   kw = dict(strategies=("random", "joint"), time_limit=1.0, out=tmp_path, scenes=scenes,
             check=0, progress=False, plan_fn=fake_plan, batch_scenes=1)
   bench.run_task(name, num_scenes=1, **kw)
+  stale = tmp_path / "scenes_xml" / f"{name}_1.xml"  # left by other scene files
+  stale.parent.mkdir(exist_ok=True)
+  stale.write_text("<mujoco/>")
   bench.run_task(name, num_scenes=2, **kw)
   assert calls == [2, 2]  # scene 0 then only scene 1
+  fresh = scenes.export_xml(1, tmp_path / "fresh.xml")
+  assert stale.read_text() == pathlib.Path(fresh).read_text()  # re-exported, not reused
   path = bench.record_path(tmp_path, name, "cbirrt", "joint")
   rec = json.loads(path.read_text())
   assert sorted(rec["queries"]) == ["0", "1"]
