@@ -303,8 +303,9 @@ def prepare_queries(task, scenes, todo: Sequence[Query], records: dict[str, dict
   pending = sorted({q.scene for q in todo})
   xml = {}
   for i in pending:
-    # Written every time (about 12 ms a scene): a file left by other scene files would
-    # otherwise be reused, and the records would point at the wrong obstacles.
+    # Exported every time (about 12 ms a scene; an unchanged file is left as it is): a file
+    # left by other scene files would otherwise be reused, and the records would point at
+    # the wrong obstacles.
     xml[i] = out / "scenes_xml" / f"{task.name}_{i}.xml"
     if hasattr(scenes, "export_xml"):
       scenes.export_xml(i, xml[i])

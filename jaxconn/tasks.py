@@ -393,7 +393,8 @@ class Task:
     return q
 
   def export_xml(self, path: str | os.PathLike, obstacles=None, layers: Sequence[str] = ("mount", "scene")) -> str:
-    """Writes a standalone MJCF of this scene (qpos = q); returns the path. Atomic."""
+    """Writes a standalone MJCF of this scene (qpos = q); returns the path. Atomic; a file
+    (or a link to one) that already holds exactly this MJCF is left as it is."""
     spec = self.spec.copy()
     boxes, active = self.scene_boxes(obstacles, layers)
     names = [b.name for b in self.boxes] + list(self.obstacle_geoms)
@@ -405,6 +406,12 @@ class Task:
         g.pos, g.size = PARKED[0].tolist(), PARKED[1].tolist()
     xml = spec.to_xml()
     path = os.fspath(path)
+    try:
+      with open(path, encoding="utf-8") as f:
+        if f.read() == xml:
+          return path
+    except (OSError, UnicodeDecodeError):
+      pass
     atomic_write(path, lambda f: f.write(xml))
     return path
 

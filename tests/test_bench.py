@@ -255,6 +255,11 @@ def test_record_survives_partial_runs(tmp_path):
   assert calls == [2, 2]  # scene 0 then only scene 1
   fresh = scenes.export_xml(1, tmp_path / "fresh.xml")
   assert stale.read_text() == pathlib.Path(fresh).read_text()  # re-exported, not reused
+  # A file (or a link to one) that already holds this MJCF is not rewritten.
+  stale.unlink()
+  stale.symlink_to(pathlib.Path("..") / "fresh.xml")
+  scenes.export_xml(1, stale)
+  assert stale.is_symlink() and stale.read_text() == pathlib.Path(fresh).read_text()
   path = bench.record_path(tmp_path, name, "cbirrt", "joint")
   rec = json.loads(path.read_text())
   assert sorted(rec["queries"]) == ["0", "1"]
