@@ -124,7 +124,6 @@ def ceilings(platform: str) -> dict:
   cp = jax.jit(lambda v: v * 1.000001 + 1.0)
   jax.block_until_ready(cp(x))
   t_cp = _median_time(lambda: cp(x), 10)
-  del a, b, x
   return {"f32_matmul_flops_per_s": 2 * n_mm ** 3 / t_mm, "matmul_n": n_mm,
           "matmul_precision": "HIGHEST (true float32, no TF32)",
           "copy_bytes_per_s": 2 * 4 * n_copy / t_cp, "copy_bytes": 2 * 4 * n_copy,

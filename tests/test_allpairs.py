@@ -15,7 +15,6 @@ import pytest
 from jaxconn import allpairs, query, scenes as scenes_lib, tasks
 from jaxconn.planning import cbirrt
 from jaxconn.planning import tasks as ptasks
-from test_bench import bundle_dir  # noqa: F401  (fixture: an untrained fixed_orientation bundle)
 
 TASK = "fixed_orientation"
 

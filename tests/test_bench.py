@@ -18,7 +18,6 @@ import numpy as np
 import pytest
 
 from jaxconn import bench, ik, query, tasks
-from jaxconn.nn import models
 from jaxconn.planning import cbirrt
 from jaxconn.planning import check as check_lib
 from jaxconn.planning import tasks as ptasks
@@ -93,18 +92,6 @@ def stand_in_scenes(name, num=2, seed=0, restarts=8, draws=128, near_goal=None):
   pos, mat = np.asarray(pos, np.float64), np.asarray(mat, np.float64)
   return StandInScenes(name, np.repeat(obstacles[None], num, 0), pos[0::2], mat[0::2], pos[1::2],
                        mat[1::2], cand[0::2], mask[0::2], cand[1::2], mask[1::2])
-
-
-@pytest.fixture(scope="module")
-def bundle_dir(tmp_path_factory):
-  """An untrained FeatureModel for fixed_orientation (plumbing only)."""
-  task = tasks.get_task("fixed_orientation")
-  cfg = dict(hidden=(16, 16), feature_dim=4, proj_hidden=4, proj_dim=2)
-  variables = models.init_variables(models.ConnectivityModel(**cfg), jax.random.key(0),
-                                    np.random.default_rng(0).uniform(task.lower, task.upper, (50, task.n)))
-  run = tmp_path_factory.mktemp("run")
-  query.save_bundle(run, variables, task="fixed_orientation", n=task.n, model=cfg)
-  return run
 
 
 # ------------------------------------------------------------- strategies ---
