@@ -1,7 +1,8 @@
 """Atomic file writes: a temporary file in the target's folder, fsync, then os.replace.
 
 A reader sees the old file or the new one, never a torn one; a failed write leaves no
-temporary file behind.
+temporary file behind. The file gets the permissions a plain ``open(path, "w")`` would give it
+(an existing file's mode, else 0o666 less the umask), not ``mkstemp``'s private 0o600.
 """
 
 from __future__ import annotations
@@ -14,6 +15,16 @@ from collections.abc import Callable
 from typing import Any
 
 
+def _file_mode(path: pathlib.Path) -> int:
+  """The mode open(path, "w") leaves: the existing file's, else 0o666 less the umask."""
+  try:
+    return path.stat().st_mode & 0o7777
+  except FileNotFoundError:
+    umask = os.umask(0)
+    os.umask(umask)
+    return 0o666 & ~umask
+
+
 def atomic_write(path: str | os.PathLike, write: Callable[[Any], None],
                  mode: str = "w") -> pathlib.Path:
   """Calls ``write(f)`` on a temporary file opened with ``mode``, then renames it to path."""
@@ -21,6 +32,7 @@ def atomic_write(path: str | os.PathLike, write: Callable[[Any], None],
   path.parent.mkdir(parents=True, exist_ok=True)
   fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp", dir=path.parent)
   try:
+    os.fchmod(fd, _file_mode(path))
     with os.fdopen(fd, mode) as f:
       write(f)
       f.flush()

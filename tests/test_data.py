@@ -91,3 +91,21 @@ def test_limit_margin_drops_solutions_clamped_onto_a_limit():
   cfg = data._cfg({})
   assert data.dataset_stem("t", cfg, 0) != data.dataset_stem("t", {**cfg, "limit_margin": 0.0}, 0)
   assert data.dataset_stem("t", cfg, 0) == data.dataset_stem("t", data._cfg({}), 0)
+
+
+def test_atomic_writes_get_plain_file_permissions(tmp_path):
+  """Outputs are readable like files written with open(): not mkstemp's private 0o600."""
+  import os
+  import stat
+
+  from jaxconn import _io
+  plain = tmp_path / "plain.txt"
+  plain.write_text("x")
+  new = tmp_path / "new.txt"
+  data.atomic_write_text(new, "y")
+  assert stat.S_IMODE(new.stat().st_mode) == stat.S_IMODE(plain.stat().st_mode)
+  assert new.read_text() == "y"
+  os.chmod(new, 0o640)  # an existing file keeps its mode across a rewrite
+  _io.atomic_write(new, lambda f: f.write("z"))
+  assert stat.S_IMODE(new.stat().st_mode) == 0o640 and new.read_text() == "z"
+  assert sorted(p.name for p in tmp_path.iterdir()) == ["new.txt", "plain.txt"]
