@@ -10,19 +10,21 @@ from __future__ import annotations
 import json
 import os
 import pathlib
-import tempfile
+import secrets
 from collections.abc import Callable
 from typing import Any
 
 
-def _file_mode(path: pathlib.Path) -> int:
-  """The mode open(path, "w") leaves: the existing file's, else 0o666 less the umask."""
-  try:
-    return path.stat().st_mode & 0o7777
-  except FileNotFoundError:
-    umask = os.umask(0)
-    os.umask(umask)
-    return 0o666 & ~umask
+def _new_temp(path: pathlib.Path) -> tuple[int, pathlib.Path]:
+  """A new temporary file beside ``path``, created as open() creates files: mode 0o666 less
+  the umask (applied by the OS, so the process umask is never touched), not mkstemp's 0o600."""
+  while True:
+    tmp = path.parent / f"{path.name}.{secrets.token_hex(6)}.tmp"
+    try:
+      return os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL | getattr(os, "O_BINARY", 0),
+                     0o666), tmp
+    except FileExistsError:
+      continue
 
 
 def atomic_write(path: str | os.PathLike, write: Callable[[Any], None],
@@ -30,16 +32,19 @@ def atomic_write(path: str | os.PathLike, write: Callable[[Any], None],
   """Calls ``write(f)`` on a temporary file opened with ``mode``, then renames it to path."""
   path = pathlib.Path(path)
   path.parent.mkdir(parents=True, exist_ok=True)
-  fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp", dir=path.parent)
+  fd, tmp = _new_temp(path)
   try:
-    os.fchmod(fd, _file_mode(path))
+    try:
+      os.fchmod(fd, path.stat().st_mode & 0o7777)  # a rewrite keeps the file's mode
+    except FileNotFoundError:
+      pass
     with os.fdopen(fd, mode) as f:
       write(f)
       f.flush()
       os.fsync(f.fileno())
     os.replace(tmp, path)
   except BaseException:
-    pathlib.Path(tmp).unlink(missing_ok=True)
+    tmp.unlink(missing_ok=True)
     raise
   return path
 

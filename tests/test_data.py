@@ -1,12 +1,14 @@
 """Datasets: constraint + self-collision checked with MuJoCo C, determinism, resume, errors."""
 
 import json
+import os
+import stat
 
 import mujoco
 import numpy as np
 import pytest
 
-from jaxconn import data, tasks
+from jaxconn import _io, data, tasks
 
 # One chunk of 256 IK attempts gives 47 samples for seed 1, so 48 need two chunks (resume
 # computes the second); the limit-margin test below reuses the same compiled chunk function.
@@ -95,10 +97,6 @@ def test_limit_margin_drops_solutions_clamped_onto_a_limit():
 
 def test_atomic_writes_get_plain_file_permissions(tmp_path):
   """Outputs are readable like files written with open(): not mkstemp's private 0o600."""
-  import os
-  import stat
-
-  from jaxconn import _io
   plain = tmp_path / "plain.txt"
   plain.write_text("x")
   new = tmp_path / "new.txt"
