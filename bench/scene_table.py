@@ -1,0 +1,127 @@
+"""Per-scene Markdown table of one task's benchmark records (the tables in results/*/README.md).
+
+    python bench/scene_table.py DIR TASK [--planner cbirrt] [--peer ompl] [--scenes N] [--out FILE]
+
+Reads ``DIR/TASK/<planner>_<strategy>.json`` (``jaxconn.bench`` records; ``--peer`` adds the
+records of a second planner, e.g. the OMPL peer's) and prints one row per scene: the planning
+time in seconds, or the status and the iterations reached, then the chosen (start, goal)
+candidate indices. **Bold** marks the only column that solved the scene. Summary rows: solved
+(with the mean and standard deviation of the time over solved queries), mean path length in
+joint space, the paths that passed the MuJoCo-C check, and whether Feature-Space >= Joint-Space
+>= Random holds. ``--scenes N`` keeps the first N scenes.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import pathlib
+import sys
+from collections.abc import Sequence
+
+import numpy as np
+
+STRATEGIES = {"random": "Random", "joint": "Joint-Space", "feature": "Feature-Space"}
+
+
+def load_records(folder, task: str, planners: Sequence[str] = ("cbirrt",),
+                 num_scenes: int | None = None) -> dict[str, dict[str, dict]]:
+  """-> {column name: {scene (str): query entry}} for every record found, in strategy order."""
+  folder = pathlib.Path(folder)
+  cols = {}
+  for planner in planners:
+    for s, name in STRATEGIES.items():
+      path = folder / task / f"{planner}_{s}.json"
+      if not path.exists():
+        continue
+      try:
+        queries = json.loads(path.read_text())["queries"]
+      except (json.JSONDecodeError, KeyError) as e:
+        raise SystemExit(f"scene_table: {path} is not a benchmark record ({e}); "
+                         "re-run the benchmark that wrote it") from e
+      if num_scenes is not None:
+        queries = {k: v for k, v in queries.items() if int(k) < num_scenes}
+      label = name if planner == planners[0] else f"{planner.upper()} {name}"
+      cols[label] = queries
+  if not cols:
+    raise SystemExit(f"scene_table: no {'/'.join(planners)} records under {folder / task}; "
+                     "give the folder passed to the benchmark's --out and a task it ran")
+  return cols
+
+
+def ordering(solved: dict[str, int]) -> str:
+  """'holds' if Feature-Space >= Joint-Space >= Random among the given counts, else the breach."""
+  order = [n for n in ("Feature-Space", "Joint-Space", "Random") if n in solved]
+  short = {"Feature-Space": "F", "Joint-Space": "J", "Random": "R"}
+  breaches = [f"{short[a]} < {short[b]}" for a, b in zip(order, order[1:])
+              if solved[a] < solved[b]]
+  return "holds" if not breaches else ", ".join(breaches)
+
+
+def scene_table(cols: dict[str, dict[str, dict]]) -> str:
+  """The Markdown table of ``load_records``' columns."""
+  scenes = sorted({int(k) for q in cols.values() for k in q})
+  lines = ["| scene | " + " | ".join(cols) + " |", "|---|" + "---|" * len(cols)]
+  for i in scenes:
+    solvers = [c for c, q in cols.items() if q.get(str(i), {}).get("success")]
+    cells = []
+    for c, q in cols.items():
+      e = q.get(str(i))
+      if e is None:
+        cells.append("-")
+        continue
+      pair = f"({e.get('start_index')}, {e.get('goal_index')})"
+      if e["success"]:
+        t = f"{e['time_s']:.2f}"
+        lone = len(solvers) == 1 and len(cols) > 1
+        cells.append(f"**{t}** {pair}" if lone else f"{t} {pair}")
+      elif e.get("status") == "NO_CANDIDATES":
+        cells.append("no candidates")
+      else:
+        cells.append(f"{e['status']} ({e.get('iterations', 0):,}) {pair}")
+    lines.append(f"| {i} | " + " | ".join(cells) + " |")
+  solved, lengths, checks = [], [], []
+  counts = {}
+  for c, q in cols.items():
+    ok = [e for e in q.values() if e["success"]]
+    counts[c] = len(ok)
+    t = np.array([e["time_s"] for e in ok], float)
+    pct = 100.0 * len(ok) / len(q) if q else 0.0
+    solved.append(f"{len(ok)}/{len(q)} ({pct:.0f}%)"
+                  + (f", {t.mean():.1f} ± {t.std():.1f} s" if len(t) else ""))
+    lens = [e["path_length"] for e in ok if e.get("path_length") is not None]
+    lengths.append(f"{np.mean(lens):.1f}" if lens else "-")
+    checked = [e["check"] for e in ok if e.get("check")]
+    checks.append(f"{sum(bool(k.get('ok')) for k in checked)}/{len(checked)}")
+  lines += ["| solved | " + " | ".join(solved) + " |",
+            "| mean path length (rad) | " + " | ".join(lengths) + " |",
+            "| MuJoCo-C check passed | " + " | ".join(checks) + " |"]
+  main = {c: n for c, n in counts.items() if c in STRATEGIES.values()}
+  if len(main) > 1:
+    lines.append(f"\nF >= J >= R: {ordering(main)}.")
+  return "\n".join(lines) + "\n"
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+  p = argparse.ArgumentParser(prog="python bench/scene_table.py",
+                              description=__doc__.split("\n\n")[0])
+  p.add_argument("folder", help="the benchmark's --out folder")
+  p.add_argument("task")
+  p.add_argument("--planner", default="cbirrt")
+  p.add_argument("--peer", default=None, help="a second planner's records, e.g. ompl")
+  p.add_argument("--scenes", type=int, default=None, help="only the first N scenes")
+  p.add_argument("--out", default=None, help="write the table here instead of printing it")
+  args = p.parse_args(argv)
+  planners = [args.planner] + ([args.peer] if args.peer else [])
+  text = scene_table(load_records(args.folder, args.task, planners, args.scenes))
+  if args.out:
+    root = pathlib.Path(__file__).resolve().parents[1]
+    sys.path.insert(0, str(root))
+    from jaxconn._io import atomic_write  # pylint: disable=import-outside-toplevel
+    atomic_write(args.out, lambda f: f.write(text))
+  else:
+    print(text, end="")
+  return 0
+
+
+if __name__ == "__main__":
+  sys.exit(main())
