@@ -14,13 +14,17 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import pathlib
 import sys
 from collections.abc import Sequence
 
-import numpy as np
-
-STRATEGIES = {"random": "Random", "joint": "Joint-Space", "feature": "Feature-Space"}
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+if str(ROOT) not in sys.path:
+  sys.path.insert(0, str(ROOT))
+# pylint: disable=wrong-import-position
+from jaxconn import bench  # noqa: E402  (numpy only; no jax at import)
+from jaxconn._io import atomic_write  # noqa: E402
 
 
 def load_records(folder, task: str, planners: Sequence[str] = ("cbirrt",),
@@ -29,8 +33,8 @@ def load_records(folder, task: str, planners: Sequence[str] = ("cbirrt",),
   folder = pathlib.Path(folder)
   cols = {}
   for planner in planners:
-    for s, name in STRATEGIES.items():
-      path = folder / task / f"{planner}_{s}.json"
+    for s, name in bench.STRATEGY_NAMES.items():
+      path = bench.record_path(folder, task, planner, s)
       if not path.exists():
         continue
       try:
@@ -40,7 +44,8 @@ def load_records(folder, task: str, planners: Sequence[str] = ("cbirrt",),
                          "re-run the benchmark that wrote it") from e
       if num_scenes is not None:
         queries = {k: v for k, v in queries.items() if int(k) < num_scenes}
-      label = name if planner == planners[0] else f"{planner.upper()} {name}"
+      peer = bench.PEER_PLANNERS.get(planner, planner.upper())
+      label = name if planner == planners[0] else f"{peer} {name}"
       cols[label] = queries
   if not cols:
     raise SystemExit(f"scene_table: no {'/'.join(planners)} records under {folder / task}; "
@@ -50,8 +55,9 @@ def load_records(folder, task: str, planners: Sequence[str] = ("cbirrt",),
 
 def ordering(solved: dict[str, int]) -> str:
   """'holds' if Feature-Space >= Joint-Space >= Random among the given counts, else the breach."""
-  order = [n for n in ("Feature-Space", "Joint-Space", "Random") if n in solved]
-  short = {"Feature-Space": "F", "Joint-Space": "J", "Random": "R"}
+  names = bench.STRATEGY_NAMES
+  order = [names[s] for s in ("feature", "joint", "random") if names[s] in solved]
+  short = {names[s]: s[0].upper() for s in names}
   breaches = [f"{short[a]} < {short[b]}" for a, b in zip(order, order[1:])
               if solved[a] < solved[b]]
   return "holds" if not breaches else ", ".join(breaches)
@@ -82,20 +88,17 @@ def scene_table(cols: dict[str, dict[str, dict]]) -> str:
   solved, lengths, checks = [], [], []
   counts = {}
   for c, q in cols.items():
-    ok = [e for e in q.values() if e["success"]]
-    counts[c] = len(ok)
-    t = np.array([e["time_s"] for e in ok], float)
-    pct = 100.0 * len(ok) / len(q) if q else 0.0
-    solved.append(f"{len(ok)}/{len(q)} ({pct:.0f}%)"
-                  + (f", {t.mean():.1f} ± {t.std():.1f} s" if len(t) else ""))
-    lens = [e["path_length"] for e in ok if e.get("path_length") is not None]
-    lengths.append(f"{np.mean(lens):.1f}" if lens else "-")
-    checked = [e["check"] for e in ok if e.get("check")]
-    checks.append(f"{sum(bool(k.get('ok')) for k in checked)}/{len(checked)}")
+    st = bench._stats({"queries": q})  # pylint: disable=protected-access  (write_tables' numbers)
+    counts[c] = st["success"]
+    pct = 100.0 * st["success"] / st["n"] if st["n"] else 0.0
+    solved.append(f"{st['success']}/{st['n']} ({pct:.0f}%)"
+                  + (f", {st['mean']:.1f} ± {st['std']:.1f} s" if st["success"] else ""))
+    lengths.append(f"{st['length']:.1f}" if math.isfinite(st["length"]) else "-")
+    checks.append(f"{st['check_ok']}/{st['checked']}")
   lines += ["| solved | " + " | ".join(solved) + " |",
             "| mean path length (rad) | " + " | ".join(lengths) + " |",
             "| MuJoCo-C check passed | " + " | ".join(checks) + " |"]
-  main = {c: n for c, n in counts.items() if c in STRATEGIES.values()}
+  main = {c: n for c, n in counts.items() if c in bench.STRATEGY_NAMES.values()}
   if len(main) > 1:
     lines.append(f"\nF >= J >= R: {ordering(main)}.")
   return "\n".join(lines) + "\n"
@@ -114,9 +117,6 @@ def main(argv: Sequence[str] | None = None) -> int:
   planners = [args.planner] + ([args.peer] if args.peer else [])
   text = scene_table(load_records(args.folder, args.task, planners, args.scenes))
   if args.out:
-    root = pathlib.Path(__file__).resolve().parents[1]
-    sys.path.insert(0, str(root))
-    from jaxconn._io import atomic_write  # pylint: disable=import-outside-toplevel
     atomic_write(args.out, lambda f: f.write(text))
   else:
     print(text, end="")

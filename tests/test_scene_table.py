@@ -13,7 +13,8 @@ import scene_table as st  # noqa: E402
 
 def _entry(success, time_s=None, status="SOLVED", pair=(0, 1), length=None, ok=None):
   return {"success": success, "time_s": time_s, "status": status, "iterations": 1234,
-          "start_index": pair[0], "goal_index": pair[1], "path_length": length,
+          "start_index": pair[0], "goal_index": pair[1],
+          "path_length": (1.0 if success else None) if length is None else length,
           "check": None if ok is None else {"ok": ok}}
 
 
