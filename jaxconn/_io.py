@@ -50,11 +50,14 @@ def atomic_write(path: str | os.PathLike, write: Callable[[Any], None],
 
 
 def load_record(path: pathlib.Path, fresh: dict, expect: dict, what: str,
-                error: type[Exception]) -> dict:
+                error: type[Exception],
+                adapt: Callable[[dict], dict] | None = None) -> dict:
   """A resumable JSON record: ``fresh`` if ``path`` does not exist, else the stored one.
 
   The stored record must carry the ``expect`` items (format, task, ...; else "is not
   <what>") and ``fresh``'s settings; every mismatch raises ``error`` naming the fix.
+  ``adapt`` (stored record -> record) runs before the settings are compared: a caller
+  that knows which old settings stay valid under the new ones updates them there.
   """
   if not path.exists():
     return fresh
@@ -64,6 +67,8 @@ def load_record(path: pathlib.Path, fresh: dict, expect: dict, what: str,
     raise error(f"{path}: unreadable record ({e}); delete it to re-run") from e
   if any(rec.get(k) != v for k, v in expect.items()):
     raise error(f"{path} is not {what}")
+  if adapt is not None:
+    rec = adapt(rec)
   settings = fresh["settings"]
   if "scenes" in settings and "scenes" not in rec["settings"]:
     raise error(f"{path} was made before records named their scene files (fingerprint "

@@ -43,9 +43,10 @@ success, status, time_s, iterations, steps, path_length, start_index,
 goal_index, num_start_candidates, num_goal_candidates, num_waypoints,
 waypoints (path of the .npy relative to the out dir, or null), obstacles
 [[centre, half], ...], scene_xml (relative), batch {queries, elapsed_s,
-postprocess_s}, check (null or a ``PathChecker`` report)}. Records are
+postprocess_s, capacity (tree slots at the end), grow_s}, check (null or a ``PathChecker`` report)}. Records are
 rewritten atomically after every batch; finished scenes are skipped when the
-command is re-run (resume).
+command is re-run (resume). ``upgrades`` (optional) lists raises of the tree
+capacity ceiling on resume and the FULL queries re-planned for them.
 """
 
 from __future__ import annotations
@@ -53,6 +54,7 @@ from __future__ import annotations
 import argparse
 import ast
 import dataclasses
+import functools
 import json
 import math
 import os
@@ -202,11 +204,50 @@ def record_path(out: pathlib.Path, task: str, planner: str, strategy: str) -> pa
   return out / task / f"{planner}_{strategy}.json"
 
 
-def load_record(path: pathlib.Path, settings: dict, head: dict) -> dict:
-  """Existing record (settings must match) or a fresh one."""
+def load_record(path: pathlib.Path, settings: dict, head: dict, log=None) -> dict:
+  """Existing record (settings must match) or a fresh one.
+
+  A record made with a lower tree-capacity ceiling (``capacity`` / ``max_capacity``
+  of the planner config, everything else equal) is carried over: tree growth changes
+  no result of a query that never filled its trees, so only its FULL queries are
+  dropped, to be planned again; ``upgrades`` in the record lists what changed.
+  """
   fresh = {**head, "format": FORMAT, "version": VERSION, "settings": settings, "queries": {}}
+  adapt = functools.partial(_raise_tree_ceiling, settings=settings, log=log or print,
+                            path=path)
   return _io.load_record(path, fresh, {"format": FORMAT}, "a jaxconn benchmark record",
-                         BenchError)
+                         BenchError, adapt=adapt)
+
+
+def _ceiling(planner_config: dict) -> int:
+  return max(planner_config.get("capacity", 0), planner_config.get("max_capacity", 0))
+
+
+def _raise_tree_ceiling(rec: dict, settings: dict, log, path) -> dict:
+  """Stored record -> the same under ``settings`` where they only raise the tree ceiling."""
+  old, new = rec.get("settings", {}), settings
+  if old == new or not isinstance(old.get("planner_config"), dict):
+    return rec
+  sizes = ("capacity", "max_capacity")
+  strip = lambda st: {**st, "planner_config": {k: v for k, v in st["planner_config"].items()
+                                               if k not in sizes}}
+  if strip(old) != strip(new) or _ceiling(new["planner_config"]) < _ceiling(old["planner_config"]):
+    return rec  # a real mismatch: the caller's comparison names it
+  before, after = _ceiling(old["planner_config"]), _ceiling(new["planner_config"])
+  rec["settings"] = new
+  if after == before:  # e.g. a record from before max_capacity existed
+    return rec
+  full = sorted((k for k, q in rec["queries"].items() if q.get("status") == "FULL"), key=int)
+  for k in full:
+    del rec["queries"][k]
+  rec.setdefault("upgrades", []).append({
+      "from": {k: old["planner_config"].get(k, 0) for k in sizes},
+      "to": {k: new["planner_config"].get(k) for k in sizes},
+      "replanned_full": [int(k) for k in full], "git_commit": git_commit()})
+  if full:
+    log(f"[bench] {path}: tree ceiling {before} -> {after} nodes; re-planning the "
+        f"{len(full)} queries that filled their trees (scenes {', '.join(full)})")
+  return rec
 
 
 # ---------------------------------------------------------------- inputs ---
@@ -346,7 +387,8 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
              time_limit: float = 100.0, out: str | os.PathLike = "results",
              checkpoint: str = "runs/{task}", train_arg: str | None = None,
              scenes=None, seed: int = 0, batch_scenes: int | None = None,
-             check: int = 10, capacity: int = 32768, progress: bool = True,
+             check: int = 10, capacity: int = 32768, max_capacity: int = 262144,
+             progress: bool = True,
              planner_overrides: dict | None = None, scenes_path: str | None = None,
              plan_fn: Callable | None = None, log=print) -> dict[str, dict]:
   """Runs (or resumes) one task's queries; -> {strategy: record}.
@@ -379,7 +421,8 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
   if scenes is None:
     scenes = load_scenes(task_name, scenes_path)
   num = min(int(num_scenes), len(scenes.obstacles))
-  cfg = ptasks.planner_config(**{"capacity": capacity, **(planner_overrides or {})})
+  cfg = ptasks.planner_config(**{"capacity": capacity, "max_capacity": max_capacity,
+                                 **(planner_overrides or {})})
   fns = ptasks.task_fns(task)
   settings = {"time_limit": float(time_limit), "seed": int(seed),
               "tol": ptasks.DEFAULT_TOL, "margin": ptasks.DEFAULT_MARGIN,
@@ -388,7 +431,8 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
   records, heads = {}, {}
   for s in strategies:
     heads[s] = {"task": task_name, "planner": planner, "strategy": s}
-    records[s] = load_record(record_path(out, task_name, planner, s), settings, heads[s])
+    records[s] = load_record(record_path(out, task_name, planner, s), settings, heads[s],
+                             log=log)
   todo = [Query(i, s) for i in range(num) for s in strategies
           if str(i) not in records[s]["queries"]]
   if not todo:
@@ -436,7 +480,9 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
     bar.n = done0 + len(batch)
     bar.refresh()
     info = {"queries": len(batch), "elapsed_s": float(res.elapsed_s),
-            "postprocess_s": float(res.postprocess_s)}
+            "postprocess_s": float(res.postprocess_s),
+            "capacity": int(getattr(res, "capacity", cfg.capacity)),
+            "grow_s": float(getattr(res, "grow_s", 0.0))}
     for b, q in enumerate(batch):
       _store(records[q.strategy], q, task_name, scenes, xml[q.scene], out,
              (res, b, info), smask[row[q.scene]].sum(), gmask[row[q.scene]].sum(),
@@ -593,6 +639,10 @@ def _settings_line(task: str, task_recs: dict, planner: str) -> str:
   cfg = st["planner_config"]
   step = (f"step {cfg['step']:g} rad" if "step" in cfg else
           f"delta {cfg['delta']:g} rad, lambda {cfg['lam']:g}")
+  if "capacity" in cfg:
+    grow = cfg.get("max_capacity", 0) > cfg["capacity"]
+    step += (f", trees of {cfg['capacity']:,} nodes" +
+             (f" growing to {cfg['max_capacity']:,}" if grow else ""))
   who = "" if planner == "cbirrt" else f" {PEER_PLANNERS.get(planner, planner)}"
   commands = " + ".join(f"`{c}`" for c in dict.fromkeys(
       r.get("environment", {}).get("command") for r in task_recs.values()))
@@ -688,7 +738,11 @@ def main(argv: Sequence[str] | None = None) -> int:
   p.add_argument("--planner", default="cbirrt", help="cbirrt (latent: not implemented)")
   p.add_argument("--batch-scenes", type=int, default=0,
                  help="scenes per batched plan call (0: all in one)")
-  p.add_argument("--capacity", type=int, default=32768, help="tree capacity (nodes per tree)")
+  p.add_argument("--capacity", type=int, default=32768,
+                 help="initial tree capacity (nodes per tree)")
+  p.add_argument("--max-capacity", type=int, default=262144,
+                 help="trees double up to this many nodes instead of failing FULL "
+                      "(0: no growth); memory per query: 2 x nodes x (4 n + 4) bytes")
   p.add_argument("--tables-only", action="store_true", help="only rewrite the tables")
   p.add_argument("--no-progress", action="store_true")
   args = p.parse_args(argv)
@@ -707,7 +761,8 @@ def main(argv: Sequence[str] | None = None) -> int:
                  time_limit=args.time_limit, out=args.out, checkpoint=args.checkpoint,
                  train_arg=args.train_config_arg, seed=args.seed,
                  batch_scenes=args.batch_scenes or None, check=args.check,
-                 capacity=args.capacity, progress=not args.no_progress,
+                 capacity=args.capacity, max_capacity=args.max_capacity,
+                 progress=not args.no_progress,
                  scenes_path=args.scenes_path)
       except BenchError as e:
         raise SystemExit(f"jaxconn.bench: {e}") from e

@@ -214,23 +214,31 @@ def test_dual_fixed_paths_pass_mujoco_check(tmp_path):
   _run_and_check("dual_fixed", tmp_path, time_limit=30.0, draws=512, near_goal=0.3)
 
 
-def test_record_survives_partial_runs(tmp_path):
+def fake_result(starts, goals, ok, fail, capacity=0):
+  """A PlanResult solving problems ``ok`` with the straight start-goal path; status ``fail`` else."""
+  b = len(starts)
+  paths = [np.stack([s, g]) if o else np.zeros((0, starts.shape[1]), np.float32)
+           for o, s, g in zip(ok, starts, goals)]
+  return cbirrt.PlanResult(
+      success=ok, status=np.where(ok, cbirrt.Status.SOLVED, fail),
+      time_s=np.where(ok, 0.5, np.nan), iterations=np.full(b, 3), steps=np.full(b, 9),
+      tree_sizes=np.ones((b, 2), int), paths=paths, path_length=np.where(ok, 1.0, np.nan),
+      elapsed_s=1.0, postprocess_s=0.1, capacity=capacity)
+
+
+@pytest.fixture(scope="module")
+def fo_scenes():
+  """Two stand-in fixed_orientation scenes for the fake-planner tests."""
+  return stand_in_scenes("fixed_orientation", num=2)
+
+
+def test_record_survives_partial_runs(tmp_path, fo_scenes):
   """A fake planner: records are written per batch, finished scenes skipped, failures kept."""
-  name = "fixed_orientation"
-  task = tasks.get_task(name)
-  scenes = stand_in_scenes(name, num=2)
-  calls = []
+  name, scenes, calls = "fixed_orientation", fo_scenes, []
 
   def fake_plan(fns, cfg, starts, goals, params, lower, upper, keys, **kw):
     calls.append(len(starts))
-    b = len(starts)
-    paths = [np.stack([s, g]) if k % 2 == 0 else np.zeros((0, task.n), np.float32)
-             for k, (s, g) in enumerate(zip(starts, goals))]
-    ok = np.arange(b) % 2 == 0
-    return cbirrt.PlanResult(
-        success=ok, status=np.where(ok, 1, 0), time_s=np.where(ok, 0.5, np.nan),
-        iterations=np.full(b, 3), steps=np.full(b, 9), tree_sizes=np.ones((b, 2), int),
-        paths=paths, path_length=np.where(ok, 1.0, np.nan), elapsed_s=1.0, postprocess_s=0.1)
+    return fake_result(starts, goals, np.arange(len(starts)) % 2 == 0, fail=0)
 
   kw = dict(strategies=("random", "joint"), time_limit=1.0, out=tmp_path, scenes=scenes,
             check=0, progress=False, plan_fn=fake_plan, batch_scenes=1)
@@ -263,6 +271,46 @@ def test_record_survives_partial_runs(tmp_path):
   with pytest.raises(bench.BenchError, match=f'before records named their scene files.*"scenes": "{scenes.fp}"'):
     bench.run_task(name, num_scenes=2, **kw)
   assert calls == [2, 2]
+
+
+def test_raising_the_tree_ceiling_replans_only_full_queries(tmp_path, fo_scenes):
+  """Resume with a higher capacity ceiling: FULL queries are planned again, nothing else."""
+  name, scenes, calls = "fixed_orientation", fo_scenes, []
+
+  def fake_plan(fns, cfg, starts, goals, params, lower, upper, keys, **kw):
+    # Problem 1 of the first batch fills trees below 1,000 nodes; all else solves.
+    calls.append((len(starts), cfg.capacity_ceiling))
+    full = (np.arange(len(starts)) == 1) & (cfg.capacity_ceiling < 1000)
+    return fake_result(starts, goals, ~full, fail=cbirrt.Status.FULL, capacity=cfg.capacity)
+
+  kw = dict(strategies=("joint",), time_limit=1.0, out=tmp_path, scenes=scenes, check=0,
+            progress=False, plan_fn=fake_plan, capacity=512)
+  bench.run_task(name, num_scenes=2, max_capacity=0, **kw)
+  path = bench.record_path(tmp_path, name, "cbirrt", "joint")
+  rec = json.loads(path.read_text())
+  assert [rec["queries"][k]["status"] for k in "01"] == ["SOLVED", "FULL"]
+  # Records from before max_capacity existed resume as "no growth".
+  del rec["settings"]["planner_config"]["max_capacity"]
+  path.write_text(json.dumps(rec))
+  bench.run_task(name, num_scenes=2, max_capacity=0, **kw)
+  assert calls == [(2, 512)]
+  # A lower ceiling, or any other setting changed with it, is refused.
+  for bad in (dict(capacity=256), dict(time_limit=2.0, max_capacity=4096)):
+    with pytest.raises(bench.BenchError, match="other settings"):
+      bench.run_task(name, num_scenes=2, **{**kw, "max_capacity": 0, **bad})
+  logs = []
+  bench.run_task(name, num_scenes=2, max_capacity=4096, log=logs.append, **kw)
+  assert calls == [(2, 512), (1, 4096)]  # only scene 1 again
+  assert any("512 -> 4096" in m and "scenes 1" in m for m in logs)
+  new = json.loads(path.read_text())
+  assert new["queries"]["0"] == rec["queries"]["0"]
+  assert new["queries"]["1"]["status"] == "SOLVED"
+  assert new["queries"]["1"]["batch"]["capacity"] == 512  # the fake's cfg.capacity
+  assert new["settings"]["planner_config"]["max_capacity"] == 4096
+  assert [u["replanned_full"] for u in new["upgrades"]] == [[1]]
+  assert new["upgrades"][0]["from"] == {"capacity": 512, "max_capacity": 0}
+  bench.run_task(name, num_scenes=2, max_capacity=4096, **kw)  # all done now
+  assert len(calls) == 2
 
 
 def test_git_commit_marks_uncommitted_code(tmp_path):

@@ -178,6 +178,39 @@ def test_time_limit_honoured():
   assert np.all(res.iterations[[0, 1, 3]] > res.iterations[2])
 
 
+def test_tree_growth_changes_nothing_but_fullness():
+  # Two solvable problems and an impossible one (its trees grow until the
+  # budget). Fixed 64-slot trees: the impossible one fills them (FULL).
+  # Growing from 64 slots: every result equals the fixed 1024-slot run's
+  # (same iterations, trees and paths: growth only adds empty slots), the
+  # clock excludes the growth and its compilation, and the ceiling holds.
+  gaps, budget = [0.3, 0.0, 0.2], 400
+  big = dataclasses.replace(CFG, capacity=1024)
+  _, _, ref = plan_sphere(gaps, cfg=big, max_iters=budget)
+  assert ref.status[1] == cbirrt.Status.BUDGET and ref.tree_sizes[1].max() > 128
+  assert ref.success[[0, 2]].all() and ref.capacity == 1024 and ref.grow_s == 0
+  _, _, fixed = plan_sphere(gaps, cfg=dataclasses.replace(CFG, capacity=64),
+                            max_iters=budget)
+  assert fixed.status[1] == cbirrt.Status.FULL and fixed.tree_sizes[1].max() == 64
+  grow = dataclasses.replace(CFG, capacity=64, max_capacity=1024)
+  _, _, res = plan_sphere(gaps, cfg=grow, max_iters=budget)
+  np.testing.assert_array_equal(res.status, ref.status)
+  np.testing.assert_array_equal(res.iterations, ref.iterations)
+  np.testing.assert_array_equal(res.tree_sizes, ref.tree_sizes)
+  for a, b in zip(res.paths, ref.paths):
+    np.testing.assert_array_equal(a, b)
+  # Doubled only when less than an eighth of the slots were free.
+  need, cap = ref.tree_sizes.max(), res.capacity
+  assert cap in (128, 256, 512, 1024) and res.grow_s > 0
+  assert cap // 2 - cap // 16 < need <= cap
+  ceiling = dataclasses.replace(CFG, capacity=64, max_capacity=128)
+  _, _, capped = plan_sphere(gaps, cfg=ceiling, max_iters=budget)
+  assert capped.status[1] == cbirrt.Status.FULL and capped.capacity == 128
+  assert capped.tree_sizes[1].max() == 128
+  for r in (ref, fixed, res, capped):  # no tree holds more than its slots
+    assert r.tree_sizes.max() <= r.capacity
+
+
 def test_circle_goes_around_the_box():
   # The box blocks the top of the circle: the path must pass through y < 0.
   lo, hi = np.array([-0.3, 0.7], np.float32), np.array([0.3, 1.3], np.float32)

@@ -49,6 +49,17 @@ search and is reported as ``postprocess_s`` for the whole batch; the solved
 paths are shortcut a few at a time (``_SHORTCUT_LANES``: unsolved problems cost
 nothing there) with the same batch-wide edge sizing as the search.
 
+Tree growth: trees have a fixed capacity inside the jitted loop (a full tree
+ends its problem with FULL). With ``max_capacity > capacity`` the host loop
+grows them instead: a chunk never has more ticks than the fullest tree has free
+slots (a tick adds at most one node), and when fewer than an eighth of its
+slots are free every tree of the batch doubles (zero-padded, up to
+``max_capacity``) and the programs for the new size are compiled, with the
+clock paused (``PlanResult.grow_s``). Growth changes no result: the nearest-node
+search and every other step read only filled slots, so a problem that never
+filled its trees behaves exactly as without growth, and one that would have
+filled them goes on searching (until solved, the time limit or the ceiling).
+
 Between consecutive returned waypoints (both on the manifold within
 ``residual_tol`` and valid, at most ``edge_resolution`` apart) the straight
 segment deviates from the manifold by O(curvature * resolution^2) (about
@@ -123,7 +134,8 @@ class CBiRRTConfig:
   """Static planner settings (hashable: a jit static argument)."""
   step: float = 0.1              # delta: longest unprojected step (rad); paper 0.05-0.5
   lam: float = 5.0               # reject projected steps longer than lam * step
-  capacity: int = 2048           # C: slots per tree
+  capacity: int = 2048           # C: slots per tree (initial, when growing)
+  max_capacity: int = 0          # trees double up to this many slots (0: never grow)
   max_extend_steps: int = 64     # steps per extension / connect / shortcut steer
   edge_resolution: float = 0.01  # longest gap between checked edge points (2-norm, rad)
   edge_margin: float = 0.9       # chord spacing = margin * resolution (projection stretches it)
@@ -133,6 +145,11 @@ class CBiRRTConfig:
   reach_eps: float = 1e-6        # "reached the target" distance (2-norm)
   steps_per_chunk: int = 128     # ticks in the first chunk (later adapted)
   shortcut_iters: int = 50       # shortcut rounds per solved path (0: none)
+
+  @property
+  def capacity_ceiling(self) -> int:
+    """The most slots a tree may reach (``capacity`` unless growing)."""
+    return max(self.capacity, self.max_capacity)
 
   @property
   def max_edge_segments(self) -> int:
@@ -178,8 +195,10 @@ class PlanResult:
   tree_sizes: np.ndarray   # (B, 2) nodes in the start / goal tree.
   paths: list[np.ndarray]  # B arrays (L_b, n): densified path; (0, n) on failure.
   path_length: np.ndarray  # (B,) joint-space length of paths[b] (2-norm); NaN on failure.
-  elapsed_s: float         # search wall time (compilation excluded).
+  elapsed_s: float         # search wall time (compilation and tree growth excluded).
   postprocess_s: float     # extraction + shortcutting + densification wall time.
+  capacity: int = 0        # slots per tree at the end (> cfg.capacity after growth).
+  grow_s: float = 0.0      # wall time spent growing trees and compiling for them.
 
   @property
   def path_len(self) -> np.ndarray:
@@ -653,6 +672,33 @@ def _postprocess(static, state, params, lower, upper, status
   return paths, status
 
 
+@functools.partial(jax.jit, static_argnames=("capacity",))
+def _grow(state: PlanState, capacity: int) -> PlanState:
+  """Batch state -> the same with every tree padded to ``capacity`` slots."""
+  trees = state.trees
+  more = capacity - trees.nodes.shape[2]  # (B, 2, C, n): batched trees
+  return state.replace(trees=trees.replace(
+      nodes=jnp.pad(trees.nodes, ((0, 0), (0, 0), (0, more), (0, 0))),
+      parent=jnp.pad(trees.parent, ((0, 0), (0, 0), (0, more)), constant_values=-1)))
+
+
+def _maybe_grow(state: PlanState, static, ceiling: int, largest: int, mesh,
+                params, lower, upper, budget) -> tuple[PlanState, tuple]:
+  """Doubles the trees (up to ``ceiling`` slots) while fewer than an eighth of
+  the fullest tree's slots are free; compiles the search for the new size."""
+  fns, cfg, params_axes = static
+  capacity = cfg.capacity
+  while capacity < ceiling and capacity - largest < capacity // 8:
+    capacity = min(2 * capacity, ceiling)
+  if capacity == cfg.capacity:
+    return state, static
+  static = (fns, dataclasses.replace(cfg, capacity=capacity), params_axes)
+  state, _ = sharding.shard_batch(_grow(state, capacity), mesh)
+  state = _advance(*static, state, params, lower, upper, budget, 0, mesh)
+  jax.block_until_ready(state)
+  return state, static
+
+
 def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
          goals: jax.Array, params: Any, lower: jax.Array, upper: jax.Array,
          key: jax.Array, *, time_limit: float = 100.0,
@@ -676,6 +722,8 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
     time_limit: wall-clock seconds for the search (compilation excluded),
       checked between chunks; a chunk is sized to ``target_chunk_s``.
     max_iters: per-problem iteration budget (int or (B,)); None: unlimited.
+      (``cfg.max_capacity > cfg.capacity``: trees grow instead of filling;
+      see the module docstring.)
     progress: called with a ``Progress`` after every chunk.
     mesh: the B problems are sharded over its devices (None: all visible
       devices; ``jaxconn.sharding``), B padded to a multiple of their count
@@ -720,18 +768,28 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
   one = np.asarray(starts[:1])
   _densify_edges(static, one, one, np.zeros(1, np.int32), params, lower, upper)
   state = _advance(*static, state, params, lower, upper, budget, 0, mesh)
-  status = sharding.to_host(state.status)
+  status, sizes = sharding.to_host((state.status, state.trees.size))
   time_s = np.full(num + pad, np.nan)
   ticks, sec_per_tick = cfg.steps_per_chunk, None
   start_time = time.perf_counter()
-  elapsed = 0.0
+  elapsed, grow_s = 0.0, 0.0
   while (status == Status.TIMEOUT).any() and elapsed < time_limit:
     if sec_per_tick is not None:  # size the chunk to the target and the limit
       left = max(time_limit - elapsed, 0.0)
       ticks = int(np.clip(min(target_chunk_s, left) / sec_per_tick, 1, 1 << 16))
+    if static[1].capacity < cfg.capacity_ceiling:  # growing: never let a tree fill
+      largest = int(sizes[status == Status.TIMEOUT].max())  # finished ones stay put
+      grow_start = time.perf_counter()
+      state, static = _maybe_grow(state, static, cfg.capacity_ceiling, largest, mesh,
+                                  params, lower, upper, budget)
+      grow_s += time.perf_counter() - grow_start
+      start_time += time.perf_counter() - grow_start  # the clock was paused
+      if static[1].capacity < cfg.capacity_ceiling:
+        ticks = min(ticks, static[1].capacity - largest)
     chunk_start = time.perf_counter()
     state = _advance(*static, state, params, lower, upper, budget, ticks, mesh)
-    status, iterations = sharding.to_host((state.status, state.iteration))
+    status, iterations, sizes = sharding.to_host(
+        (state.status, state.iteration, state.trees.size))
     now = time.perf_counter()
     sec_per_tick = (now - chunk_start) / ticks
     elapsed = now - start_time
@@ -753,4 +811,5 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
       success=success, status=status, time_s=np.where(success, time_s, np.nan),
       iterations=iterations, steps=steps, tree_sizes=tree_sizes,
       paths=paths, path_length=lengths, elapsed_s=elapsed,
-      postprocess_s=time.perf_counter() - post_start)
+      postprocess_s=time.perf_counter() - post_start,
+      capacity=static[1].capacity, grow_s=grow_s)
