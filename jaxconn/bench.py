@@ -431,8 +431,11 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
   records, heads = {}, {}
   for s in strategies:
     heads[s] = {"task": task_name, "planner": planner, "strategy": s}
-    records[s] = load_record(record_path(out, task_name, planner, s), settings, heads[s],
-                             log=log)
+    path = record_path(out, task_name, planner, s)
+    records[s] = load_record(path, settings, heads[s], log=log)
+    if records[s].get("upgrades") and path.exists() and (
+        json.loads(path.read_text()).get("upgrades") != records[s]["upgrades"]):
+      _write_json(path, records[s])  # a raised tree ceiling is kept even if nothing is left
   todo = [Query(i, s) for i in range(num) for s in strategies
           if str(i) not in records[s]["queries"]]
   if not todo:

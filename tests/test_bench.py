@@ -311,6 +311,12 @@ def test_raising_the_tree_ceiling_replans_only_full_queries(tmp_path, fo_scenes)
   assert new["upgrades"][0]["from"] == {"capacity": 512, "max_capacity": 0}
   bench.run_task(name, num_scenes=2, max_capacity=4096, **kw)  # all done now
   assert len(calls) == 2
+  # A raised ceiling with nothing to re-plan is still written down.
+  bench.run_task(name, num_scenes=2, max_capacity=8192, **kw)
+  assert len(calls) == 2
+  new = json.loads(path.read_text())
+  assert new["settings"]["planner_config"]["max_capacity"] == 8192
+  assert [u["replanned_full"] for u in new["upgrades"]] == [[1], []]
 
 
 def test_git_commit_marks_uncommitted_code(tmp_path):
