@@ -30,7 +30,7 @@ batch.
 Outputs under ``--out`` (default results/):
 
   <task>/<planner>_<strategy>.json   one record per (task, planner, strategy)
-  <task>/paths/<planner>_<strategy>_<scene>.npy   waypoints (L, n) float32
+  <task>/paths/<planner>_<strategy>_<scene>.npz   waypoints (L, n) float32: ``load_path``
   scenes_xml/<task>_<scene>.xml      the scene MJCF (obstacles placed)
   table1.md, table2.md               Panda / Tocabi tables beside the paper's
   success_rates.png                  bar chart of success rates
@@ -41,7 +41,9 @@ scene files' fingerprint, ``Scenes.fingerprint``), ``environment``
 (device, versions, command) and ``queries``: scene index (str) -> {scene,
 success, status, time_s, iterations, steps, path_length, start_index,
 goal_index, num_start_candidates, num_goal_candidates, num_waypoints,
-waypoints (path of the .npy relative to the out dir, or null), obstacles
+waypoints (the path file relative to the out dir, or null; ``load_path`` reads it:
+``np.cumsum(np.load(f)["bits_delta"], 0, dtype=np.uint32).view(np.float32)``; records
+before session 14 stored plain .npy), obstacles
 [[centre, half], ...], scene_xml (relative), batch {queries, elapsed_s,
 postprocess_s, capacity (tree slots at the end), grow_s}, check (null or a ``PathChecker`` report)}. Records are
 rewritten atomically after every batch; finished scenes are skipped when the
@@ -198,6 +200,11 @@ def environment() -> dict[str, Any]:
           or platform.machine(), "git_commit": git_commit(),
           "command": " ".join(["python -m jaxconn.bench"] + sys.argv[1:])
           if sys.argv and sys.argv[0].endswith("bench.py") else " ".join(sys.argv)}
+
+
+def load_path(path: str | os.PathLike) -> np.ndarray:
+  """A record's path file (its ``waypoints`` entry, relative to the out dir) -> (L, n) float32."""
+  return _io.load_waypoints(path)
 
 
 def record_path(out: pathlib.Path, task: str, planner: str, strategy: str) -> pathlib.Path:
@@ -514,8 +521,8 @@ def _store(rec, q: Query, task_name, scenes, xml_path, out, result, n_start, n_g
     path = np.asarray(res.paths[b], np.float32)
     rel = None
     if bool(res.success[b]):
-      rel = pathlib.Path(task_name) / "paths" / f"{rec['planner']}_{q.strategy}_{q.scene}.npy"
-      atomic_write(out / rel, lambda f: np.save(f, path), mode="wb")
+      rel = pathlib.Path(task_name) / "paths" / f"{rec['planner']}_{q.strategy}_{q.scene}.npz"
+      atomic_write(out / rel, lambda f: _io.save_waypoints(f, path), mode="wb")
       rel = str(rel)
     entry.update(success=bool(res.success[b]), status=cbirrt.Status(int(res.status[b])).name,
                  time_s=_finite(res.time_s[b]), iterations=int(res.iterations[b]),
@@ -534,7 +541,7 @@ def _check_sample(records, batch, task, out, per_strategy, seed, check_lib, star
       e = rec["queries"][str(scene)]
       b = index[(int(scene), s)]
       checker = check_lib.PathChecker(task, out / e["scene_xml"])
-      report = checker.check(np.load(out / e["waypoints"]), starts[b], goals[b])
+      report = checker.check(load_path(out / e["waypoints"]), starts[b], goals[b])
       e["check"] = report.as_dict()
 
 
@@ -744,7 +751,7 @@ def main(argv: Sequence[str] | None = None) -> int:
   p.add_argument("--capacity", type=int, default=32768,
                  help="initial tree capacity (nodes per tree)")
   p.add_argument("--max-capacity", type=int, default=262144,
-                 help="trees double up to this many nodes instead of failing FULL "
+                 help="trees grow (eightfold) up to this many nodes instead of failing FULL "
                       "(0: no growth); memory per query: 2 x nodes x (4 n + 4) bytes")
   p.add_argument("--tables-only", action="store_true", help="only rewrite the tables")
   p.add_argument("--no-progress", action="store_true")

@@ -181,7 +181,7 @@ def test_time_limit_honoured():
 def test_tree_growth_changes_nothing_but_fullness():
   # Two solvable problems and an impossible one (its trees grow until the
   # budget). Fixed 64-slot trees: the impossible one fills them (FULL).
-  # Growing from 64 slots: every result equals the fixed 1024-slot run's
+  # Growing from 64 slots (to 512): every result equals the fixed 1024-slot run's
   # (same iterations, trees and paths: growth only adds empty slots), the
   # clock excludes the growth and its compilation, and the ceiling holds.
   gaps, budget = [0.3, 0.0, 0.2], 400
@@ -199,10 +199,10 @@ def test_tree_growth_changes_nothing_but_fullness():
   np.testing.assert_array_equal(res.tree_sizes, ref.tree_sizes)
   for a, b in zip(res.paths, ref.paths):
     np.testing.assert_array_equal(a, b)
-  # Doubled only when less than an eighth of the slots were free.
-  need, cap = ref.tree_sizes.max(), res.capacity
-  assert cap in (128, 256, 512, 1024) and res.grow_s > 0
-  assert cap // 2 - cap // 16 < need <= cap
+  # Grown (eightfold) only when less than an eighth of the slots were free.
+  need, cap, old = ref.tree_sizes.max(), res.capacity, res.capacity // cbirrt._GROWTH
+  assert cap == 512 and res.grow_s > 0
+  assert old - old // 8 < need <= cap
   ceiling = dataclasses.replace(CFG, capacity=64, max_capacity=128)
   _, _, capped = plan_sphere(gaps, cfg=ceiling, max_iters=budget)
   assert capped.status[1] == cbirrt.Status.FULL and capped.capacity == 128

@@ -53,7 +53,7 @@ Tree growth: trees have a fixed capacity inside the jitted loop (a full tree
 ends its problem with FULL). With ``max_capacity > capacity`` the host loop
 grows them instead: a chunk never has more ticks than the fullest tree has free
 slots (a tick adds at most one node), and when fewer than an eighth of its
-slots are free every tree of the batch doubles (zero-padded, up to
+slots are free every tree of the batch grows eightfold (zero-padded, up to
 ``max_capacity``) and the programs for the new size are compiled, with the
 clock paused (``PlanResult.grow_s``). Growth changes no result: the nearest-node
 search and every other step read only filled slots, so a problem that never
@@ -97,6 +97,10 @@ _EXTEND, _CONNECT = 0, 1
 # float rounding between two compiled programs cannot flip a verdict.
 _STRICT = 0.999
 _DENSIFY_CHUNK = 256  # edges per densification call (one compiled shape)
+# Tree growth factor: every growth recompiles the search (about a minute for a
+# Panda task on a 2-core CPU), so grow in few large steps; empty slots cost
+# memory only (the nearest-node search reads the filled ones).
+_GROWTH = 8
 # Solved problems shortcut per call (one compiled shape; padding rows are
 # disabled but still evaluated, and on the CPU every row costs its share).
 _SHORTCUT_LANES = {"cpu": 8}
@@ -135,7 +139,7 @@ class CBiRRTConfig:
   step: float = 0.1              # delta: longest unprojected step (rad); paper 0.05-0.5
   lam: float = 5.0               # reject projected steps longer than lam * step
   capacity: int = 2048           # C: slots per tree (initial, when growing)
-  max_capacity: int = 0          # trees double up to this many slots (0: never grow)
+  max_capacity: int = 0          # trees grow up to this many slots (0: never grow)
   max_extend_steps: int = 64     # steps per extension / connect / shortcut steer
   edge_resolution: float = 0.01  # longest gap between checked edge points (2-norm, rad)
   edge_margin: float = 0.9       # chord spacing = margin * resolution (projection stretches it)
@@ -684,12 +688,12 @@ def _grow(state: PlanState, capacity: int) -> PlanState:
 
 def _maybe_grow(state: PlanState, static, ceiling: int, largest: int, mesh,
                 params, lower, upper, budget) -> tuple[PlanState, tuple]:
-  """Doubles the trees (up to ``ceiling`` slots) while fewer than an eighth of
-  the fullest tree's slots are free; compiles the search for the new size."""
+  """Grows the trees ``_GROWTH``-fold (up to ``ceiling`` slots) while fewer than
+  an eighth of the fullest tree's slots are free; compiles the search for the new size."""
   fns, cfg, params_axes = static
   capacity = cfg.capacity
   while capacity < ceiling and capacity - largest < capacity // 8:
-    capacity = min(2 * capacity, ceiling)
+    capacity = min(_GROWTH * capacity, ceiling)
   if capacity == cfg.capacity:
     return state, static
   static = (fns, dataclasses.replace(cfg, capacity=capacity), params_axes)
