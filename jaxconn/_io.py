@@ -1,18 +1,31 @@
-"""Atomic file writes: a temporary file in the target's folder, fsync, then os.replace.
+"""Atomic file writes, resumable JSON records and compact path files.
 
-A reader sees the old file or the new one, never a torn one; a failed write leaves no
-temporary file behind. The file gets the permissions a plain ``open(path, "w")`` would give it
-(an existing file's mode, else 0o666 less the umask), not ``mkstemp``'s private 0o600.
+Writes go to a temporary file in the target's folder, fsync, then os.replace: a reader sees
+the old file or the new one, never a torn one; a failed write leaves no temporary file behind.
+The file gets the permissions a plain ``open(path, "w")`` would give it (an existing file's
+mode, else 0o666 less the umask), not ``mkstemp``'s private 0o600.
+
+Path files (``save_waypoints``): a densified path is about a thousand float32 waypoints that
+change little from one to the next, so the file stores the bit patterns' differences between
+consecutive waypoints (row 0: waypoint 0's bits), as uint32 in a deflated ``.npz`` with fixed
+zip timestamps (the same path gives the same bytes). Lossless, about a quarter of the ``.npy``
+size, and readable with NumPy alone::
+
+    q = np.cumsum(np.load(f)["bits_delta"], axis=0, dtype=np.uint32).view(np.float32)
 """
 
 from __future__ import annotations
 
+import io
 import json
 import os
 import pathlib
 import secrets
+import zipfile
 from collections.abc import Callable
 from typing import Any
+
+import numpy as np
 
 
 def _new_temp(path: pathlib.Path) -> tuple[int, pathlib.Path]:
@@ -83,3 +96,32 @@ def load_record(path: pathlib.Path, fresh: dict, expect: dict, what: str,
     raise error(f"{path} was made with other settings {diff} (old, new){hint}: use another "
                 "--out or delete the record to start over")
   return rec
+
+
+WAYPOINTS_KEY = "bits_delta"
+
+
+def save_waypoints(f, q: np.ndarray) -> None:
+  """Writes waypoints q (L, n) float32 to the open binary file f (see the module docstring)."""
+  q = np.ascontiguousarray(q, np.float32)
+  if q.ndim != 2:
+    raise ValueError(f"waypoints must be (L, n), got shape {q.shape}")
+  bits = q.view(np.uint32)
+  delta = np.diff(bits, axis=0, prepend=np.zeros((1, q.shape[1]), np.uint32))  # wraps mod 2^32
+  buf = io.BytesIO()
+  np.lib.format.write_array(buf, delta, allow_pickle=False)
+  info = zipfile.ZipInfo(WAYPOINTS_KEY + ".npy", date_time=(1980, 1, 1, 0, 0, 0))
+  with zipfile.ZipFile(f, "w") as z:
+    z.writestr(info, buf.getvalue(), compress_type=zipfile.ZIP_DEFLATED, compresslevel=9)
+
+
+def load_waypoints(path: str | os.PathLike) -> np.ndarray:
+  """A path file -> waypoints (L, n) float32: ``save_waypoints``' .npz, or a plain .npy."""
+  path = pathlib.Path(path)
+  if path.suffix == ".npy":
+    return np.load(path, allow_pickle=False)
+  with np.load(path, allow_pickle=False) as z:
+    if WAYPOINTS_KEY not in z.files:
+      raise ValueError(f"{path}: not a path file (no {WAYPOINTS_KEY!r} array)")
+    delta = z[WAYPOINTS_KEY]
+  return np.cumsum(delta, axis=0, dtype=np.uint32).view(np.float32)

@@ -17,7 +17,7 @@ import jax.numpy as jnp
 import numpy as np
 import pytest
 
-from jaxconn import bench, ik, query, tasks
+from jaxconn import _io, bench, ik, query, tasks
 from jaxconn.planning import cbirrt
 from jaxconn.planning import check as check_lib
 from jaxconn.planning import tasks as ptasks
@@ -162,7 +162,7 @@ def _run_and_check(name, tmp_path, bundle=None, time_limit=20.0, **scene_kw):
       if not e["success"]:
         continue
       solved += 1
-      path = np.load(tmp_path / e["waypoints"])
+      path = bench.load_path(tmp_path / e["waypoints"])
       assert e["check"] is not None and e["check"]["ok"], e["check"]
       report = check_lib.PathChecker(task, tmp_path / e["scene_xml"]).check(path, start, goal)
       assert report.ok, report.problems
@@ -179,7 +179,7 @@ def test_fixed_orientation_paths_pass_mujoco_check_and_resume(tmp_path, bundle_d
   task = tasks.get_task(name)
   # The checker rejects broken paths: a moved waypoint, a wrong start, an obstacle in the way.
   e = next(e for r in records.values() for e in r["queries"].values() if e["success"])
-  path = np.load(tmp_path / e["waypoints"])
+  path = bench.load_path(tmp_path / e["waypoints"])
   start = scenes.start_q[e["scene"], e["start_index"]]
   checker = check_lib.PathChecker(task, tmp_path / e["scene_xml"])
   bent = path.copy()
@@ -224,6 +224,42 @@ def fake_result(starts, goals, ok, fail, capacity=0):
       time_s=np.where(ok, 0.5, np.nan), iterations=np.full(b, 3), steps=np.full(b, 9),
       tree_sizes=np.ones((b, 2), int), paths=paths, path_length=np.where(ok, 1.0, np.nan),
       elapsed_s=1.0, postprocess_s=0.1, capacity=capacity)
+
+
+def test_path_files_round_trip_bit_for_bit(tmp_path):
+  # A piecewise-straight path (100 points on each of 10 pieces between random configurations)
+  # plus bit patterns that make the differences wrap around 2^32.
+  rng = np.random.default_rng(0)
+  knots = rng.uniform(-2, 2, size=(11, 14))
+  t = np.linspace(0, 1, 100, endpoint=False)[:, None, None]
+  q = (knots[:-1] + t * np.diff(knots, axis=0)).transpose(1, 0, 2).reshape(-1, 14)
+  q = q.astype(np.float32)
+  q[3] = [np.inf, -np.inf, np.nan, -0.0, 0.0, 1e-45, -1e-45, 3.4e38, -3.4e38, 1, -1, 2, -2, 0.5]
+  f = tmp_path / "p.npz"
+  _io.atomic_write(f, lambda h: _io.save_waypoints(h, q), mode="wb")
+  back = bench.load_path(f)
+  assert back.dtype == np.float32 and back.shape == q.shape
+  np.testing.assert_array_equal(back.view(np.uint32), q.view(np.uint32))  # NaN payloads too
+  # NumPy alone decodes it, as the record format documents.
+  plain = np.cumsum(np.load(f)["bits_delta"], axis=0, dtype=np.uint32).view(np.float32)
+  np.testing.assert_array_equal(plain.view(np.uint32), q.view(np.uint32))
+  # Same path, same bytes (fixed zip timestamps); smaller than the .npy by far.
+  g = tmp_path / "again.npz"
+  _io.atomic_write(g, lambda h: _io.save_waypoints(h, q.copy()), mode="wb")
+  assert f.read_bytes() == g.read_bytes()
+  smooth = np.delete(q, 3, axis=0)
+  _io.atomic_write(g, lambda h: _io.save_waypoints(h, smooth), mode="wb")
+  np.save(tmp_path / "old.npy", smooth)
+  assert g.stat().st_size < 0.5 * (tmp_path / "old.npy").stat().st_size
+  np.testing.assert_array_equal(bench.load_path(tmp_path / "old.npy"), smooth)  # older records
+  # A one-waypoint path, a wrong shape and a foreign .npz.
+  _io.atomic_write(g, lambda h: _io.save_waypoints(h, q[:1]), mode="wb")
+  np.testing.assert_array_equal(bench.load_path(g).view(np.uint32), q[:1].view(np.uint32))
+  with pytest.raises(ValueError, match=r"\(L, n\)"):
+    _io.save_waypoints(tmp_path / "x", q[0])
+  np.savez(tmp_path / "other.npz", q=q)
+  with pytest.raises(ValueError, match="not a path file"):
+    bench.load_path(tmp_path / "other.npz")
 
 
 @pytest.fixture(scope="module")

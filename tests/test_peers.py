@@ -85,7 +85,7 @@ def test_records_resume_and_tables(tmp_path):
   # the start handed to the planner is the recorded candidate of the packaged scene
   np.testing.assert_array_equal(calls[0][0], scenes.start_q[0][q0["start_index"]])
   assert q0["success"] and q0["time_s"] == 1.5 and q0["status"] == "SOLVED"
-  wp = np.load(tmp_path / q0["waypoints"])
+  wp = bench.load_path(tmp_path / q0["waypoints"])
   assert wp.shape == (5, 7) and q0["path_length"] > 0
   # the re-check ran on the (invalid) straight path and says so
   assert q0["check"] is not None and not q0["check"]["ok"]
