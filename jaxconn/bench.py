@@ -373,7 +373,7 @@ def prepare_queries(task, scenes, todo: Sequence[Query], records: dict[str, dict
   model, bundle = None, None
   if any(q.strategy == "feature" for q in todo):
     model, bundle = ensure_model(task.name, checkpoint, train_arg, log=log)
-  for s in records:
+  for s in dict.fromkeys(q.strategy for q in todo):  # only what is left: no model otherwise
     rows = [r for r, i in enumerate(pending) if have[r]]
     if not rows:
       continue

@@ -309,6 +309,23 @@ def test_record_survives_partial_runs(tmp_path, fo_scenes):
   assert calls == [2, 2]
 
 
+def test_resuming_other_strategies_needs_no_model(tmp_path, fo_scenes, bundle_dir):
+  """Feature-Space done, Random left: the model is neither loaded nor needed."""
+  name, calls = "fixed_orientation", []
+
+  def fake_plan(fns, cfg, starts, goals, params, lower, upper, keys, **kw):
+    calls.append(len(starts))
+    return fake_result(starts, goals, np.ones(len(starts), bool), fail=0)
+
+  kw = dict(time_limit=1.0, out=tmp_path, scenes=fo_scenes, check=0, progress=False,
+            plan_fn=fake_plan, num_scenes=2)
+  bench.run_task(name, strategies=("feature",), checkpoint=str(bundle_dir), **kw)
+  bench.run_task(name, strategies=("random", "feature"), checkpoint=str(tmp_path / "none"), **kw)
+  assert calls == [2, 2]
+  rec = json.loads(bench.record_path(tmp_path, name, "cbirrt", "random").read_text())
+  assert sorted(rec["queries"]) == ["0", "1"]
+
+
 def test_raising_the_tree_ceiling_replans_only_full_queries(tmp_path, fo_scenes):
   """Resume with a higher capacity ceiling: FULL queries are planned again, nothing else."""
   name, scenes, calls = "fixed_orientation", fo_scenes, []
