@@ -56,7 +56,6 @@ from __future__ import annotations
 import argparse
 import ast
 import dataclasses
-import functools
 import json
 import math
 import os
@@ -217,13 +216,23 @@ def load_record(path: pathlib.Path, settings: dict, head: dict, log=None) -> dic
   A record made with a lower tree-capacity ceiling (``capacity`` / ``max_capacity``
   of the planner config, everything else equal) is carried over: tree growth changes
   no result of a query that never filled its trees, so only its FULL queries are
-  dropped, to be planned again; ``upgrades`` in the record lists what changed.
+  dropped, to be planned again; ``upgrades`` in the record lists what changed, and
+  the record is rewritten at once (the raise is kept even when nothing is left to plan).
   """
   fresh = {**head, "format": FORMAT, "version": VERSION, "settings": settings, "queries": {}}
-  adapt = functools.partial(_raise_tree_ceiling, settings=settings, log=log or print,
-                            path=path)
-  return _io.load_record(path, fresh, {"format": FORMAT}, "a jaxconn benchmark record",
-                         BenchError, adapt=adapt)
+  upgraded = []
+
+  def adapt(rec):
+    before = len(rec.get("upgrades", []))
+    rec = _raise_tree_ceiling(rec, settings=settings, log=log or print, path=path)
+    upgraded.append(len(rec.get("upgrades", [])) > before)
+    return rec
+
+  rec = _io.load_record(path, fresh, {"format": FORMAT}, "a jaxconn benchmark record",
+                        BenchError, adapt=adapt)
+  if any(upgraded):  # a raised tree ceiling is kept even if nothing is left to plan
+    _write_json(path, rec)
+  return rec
 
 
 def _ceiling(planner_config: dict) -> int:
@@ -440,9 +449,6 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
     heads[s] = {"task": task_name, "planner": planner, "strategy": s}
     path = record_path(out, task_name, planner, s)
     records[s] = load_record(path, settings, heads[s], log=log)
-    if records[s].get("upgrades") and path.exists() and (
-        json.loads(path.read_text()).get("upgrades") != records[s]["upgrades"]):
-      _write_json(path, records[s])  # a raised tree ceiling is kept even if nothing is left
   todo = [Query(i, s) for i in range(num) for s in strategies
           if str(i) not in records[s]["queries"]]
   if not todo:

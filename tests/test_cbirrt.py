@@ -209,6 +209,36 @@ def test_tree_growth_changes_nothing_but_fullness():
   assert capped.tree_sizes[1].max() == 128
   for r in (ref, fixed, res, capped):  # no tree holds more than its slots
     assert r.tree_sizes.max() <= r.capacity
+  # Post-processing after growth: when the solved paths plus the shortcut's
+  # headroom fit the initial width, they are cut to it and run through the
+  # programs compiled before the search (one new shortcut program, none at the
+  # grown width), with the results of a run that never grew.
+  few = dataclasses.replace(CFG, shortcut_iters=2)  # headroom 2 x 63 waypoints
+  _, _, ref2 = plan_sphere(gaps, cfg=dataclasses.replace(few, capacity=1024),
+                           max_iters=budget)
+  start = int(ref2.tree_sizes.max())  # the impossible problem outgrows this
+  wide = dataclasses.replace(few, capacity=start, max_capacity=1024)
+  # (The solved paths have far fewer than 2 x start - 126 nodes; else the check
+  # below on the compiled programs fails.)
+  compiled = cbirrt._shortcut._cache_size()
+  _, _, trim = plan_sphere(gaps, cfg=wide, max_iters=budget)
+  assert trim.capacity == 1024 and trim.grow_s > 0
+  assert cbirrt._shortcut._cache_size() == compiled + 1
+  np.testing.assert_array_equal(trim.status, ref2.status)
+  np.testing.assert_array_equal(trim.iterations, ref2.iterations)
+  for a, b in zip(trim.paths, ref2.paths):
+    np.testing.assert_array_equal(a, b)
+
+
+def test_post_width_keeps_the_compiled_width_while_paths_fit():
+  # Compiled at 2 x 100 slots; one shortcut round adds at most 63 waypoints.
+  compiled = (None, dataclasses.replace(CFG, capacity=100, shortcut_iters=1), 0)
+  grown = (None, dataclasses.replace(compiled[1], capacity=800), 0)
+  for longest, want in [(0, compiled), (137, compiled), (138, grown), (1600, grown)]:
+    static, width = cbirrt._post_width(compiled, grown, np.array([3, longest, 0]))
+    assert static is want and width == 2 * want[1].capacity, longest
+  none = (None, dataclasses.replace(compiled[1], shortcut_iters=0), 0)
+  assert cbirrt._post_width(none, grown, np.array([200]))[1] == 200  # no headroom needed
 
 
 def test_circle_goes_around_the_box():

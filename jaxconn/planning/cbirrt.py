@@ -59,6 +59,10 @@ clock paused (``PlanResult.grow_s``). Growth changes no result: the nearest-node
 search and every other step read only filled slots, so a problem that never
 filled its trees behaves exactly as without growth, and one that would have
 filled them goes on searching (until solved, the time limit or the ceiling).
+Post-processing keeps the programs compiled before the search: the extracted
+paths are cut to the initial width whenever the longest one still fits it with
+the shortcut's headroom (``_post_width``), which a grown tree's path almost
+always does.
 
 Between consecutive returned waypoints (both on the manifold within
 ``residual_tol`` and valid, at most ``edge_resolution`` apart) the straight
@@ -645,10 +649,34 @@ def _shortcut_rows(static, node_paths: np.ndarray, counts: np.ndarray,
     node_paths[idx], counts[idx] = p[:len(idx)], c[:len(idx)]
 
 
-def _postprocess(static, state, params, lower, upper, status
+def _post_width(post_static, static, counts: np.ndarray) -> tuple[tuple, int]:
+  """-> (static, path width) for the post-processing programs.
+
+  After tree growth the extracted paths are (B, 2C, n) for the grown C, but a
+  shortcut round lengthens a path by at most ``max_extend_steps - 1`` waypoints,
+  so while the longest path plus that headroom fits the width compiled before the
+  clock started (``post_static``'s 2C) the programs run on paths cut to it, with
+  the same result and no recompilation (up to a minute per program and size on a
+  2-core CPU). Otherwise: the grown width and programs.
+  """
+  cfg = post_static[1]
+  need = int(counts.max(initial=0)) + cfg.shortcut_iters * (cfg.max_extend_steps - 1)
+  if need <= 2 * cfg.capacity:
+    return post_static, 2 * cfg.capacity
+  return static, 2 * static[1].capacity
+
+
+def _postprocess(static, state, params, lower, upper, status, post_static=None
                  ) -> tuple[list[np.ndarray], np.ndarray]:
-  """-> densified paths (B ragged (L_b, n)) and status with REJECTED applied."""
+  """-> densified paths (B ragged (L_b, n)) and status with REJECTED applied.
+
+  ``static``: the search's (after growth, its grown config); ``post_static``: the
+  config the post-processing programs were compiled with (default ``static``).
+  """
   node_paths, counts = (np.array(x) for x in sharding.to_host(_extract(state)))
+  static, width = _post_width(static if post_static is None else post_static, static,
+                              counts)
+  node_paths = node_paths[:, :width]
   if static[1].shortcut_iters > 0:
     _shortcut_rows(static, node_paths, counts, sharding.to_host(state.key),
                    params, lower, upper)
@@ -772,6 +800,7 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
   one = np.asarray(starts[:1])
   _densify_edges(static, one, one, np.zeros(1, np.int32), params, lower, upper)
   state = _advance(*static, state, params, lower, upper, budget, 0, mesh)
+  compiled = static  # the post-processing programs' config (growth replaces static)
   status, sizes = sharding.to_host((state.status, state.trees.size))
   time_s = np.full(num + pad, np.nan)
   ticks, sec_per_tick = cfg.steps_per_chunk, None
@@ -803,7 +832,7 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
 
   post_start = time.perf_counter()
   paths, status = _postprocess(static, state, params, lower, upper,
-                               np.asarray(status))
+                               np.asarray(status), post_static=compiled)
   status, paths, time_s = status[:num], paths[:num], time_s[:num]
   iterations, steps, tree_sizes = sharding.unpad(sharding.to_host(
       (state.iteration, state.total_steps, state.trees.size)), pad)
