@@ -753,7 +753,9 @@ def main(argv: Sequence[str] | None = None) -> int:
                  time_help="seconds per query = wall clock of the batched search")
   p.add_argument("--planner", default="cbirrt", help="cbirrt (latent: not implemented)")
   p.add_argument("--batch-scenes", type=int, default=0,
-                 help="scenes per batched plan call (0: all in one)")
+                 help="scenes per batched plan call (0: all in one); a call holds these "
+                 "scenes' queries of every --strategy given, so for one query at a time "
+                 "run one strategy per process with --batch-scenes 1")
   p.add_argument("--capacity", type=int, default=32768,
                  help="initial tree capacity (nodes per tree)")
   p.add_argument("--max-capacity", type=int, default=262144,
