@@ -56,6 +56,7 @@ from __future__ import annotations
 import argparse
 import ast
 import dataclasses
+import functools
 import json
 import math
 import os
@@ -220,19 +221,10 @@ def load_record(path: pathlib.Path, settings: dict, head: dict, log=None) -> dic
   the record is rewritten at once (the raise is kept even when nothing is left to plan).
   """
   fresh = {**head, "format": FORMAT, "version": VERSION, "settings": settings, "queries": {}}
-  upgraded = []
-
-  def adapt(rec):
-    before = len(rec.get("upgrades", []))
-    rec = _raise_tree_ceiling(rec, settings=settings, log=log or print, path=path)
-    upgraded.append(len(rec.get("upgrades", [])) > before)
-    return rec
-
-  rec = _io.load_record(path, fresh, {"format": FORMAT}, "a jaxconn benchmark record",
-                        BenchError, adapt=adapt)
-  if any(upgraded):  # a raised tree ceiling is kept even if nothing is left to plan
-    _write_json(path, rec)
-  return rec
+  adapt = functools.partial(_raise_tree_ceiling, settings=settings, log=log or print,
+                            path=path)
+  return _io.load_record(path, fresh, {"format": FORMAT}, "a jaxconn benchmark record",
+                         BenchError, adapt=adapt)
 
 
 def _ceiling(planner_config: dict) -> int:
@@ -240,7 +232,10 @@ def _ceiling(planner_config: dict) -> int:
 
 
 def _raise_tree_ceiling(rec: dict, settings: dict, log, path) -> dict:
-  """Stored record -> the same under ``settings`` where they only raise the tree ceiling."""
+  """Stored record -> the same under ``settings`` where they only raise the tree ceiling.
+
+  A raise is written to ``path`` at once, so it is kept even when nothing is left to plan.
+  """
   old, new = rec.get("settings", {}), settings
   if old == new or not isinstance(old.get("planner_config"), dict):
     return rec
@@ -260,6 +255,7 @@ def _raise_tree_ceiling(rec: dict, settings: dict, log, path) -> dict:
       "from": {k: old["planner_config"].get(k, 0) for k in sizes},
       "to": {k: new["planner_config"].get(k) for k in sizes},
       "replanned_full": [int(k) for k in full], "git_commit": git_commit()})
+  _write_json(path, rec)
   if full:
     log(f"[bench] {path}: tree ceiling {before} -> {after} nodes; re-planning the "
         f"{len(full)} queries that filled their trees (scenes {', '.join(full)})")

@@ -649,33 +649,32 @@ def _shortcut_rows(static, node_paths: np.ndarray, counts: np.ndarray,
     node_paths[idx], counts[idx] = p[:len(idx)], c[:len(idx)]
 
 
-def _post_width(post_static, static, counts: np.ndarray) -> tuple[tuple, int]:
+def _post_width(compiled, static, counts: np.ndarray) -> tuple[tuple, int]:
   """-> (static, path width) for the post-processing programs.
 
   After tree growth the extracted paths are (B, 2C, n) for the grown C, but a
   shortcut round lengthens a path by at most ``max_extend_steps - 1`` waypoints,
   so while the longest path plus that headroom fits the width compiled before the
-  clock started (``post_static``'s 2C) the programs run on paths cut to it, with
+  clock started (``compiled``'s 2C) the programs run on paths cut to it, with
   the same result and no recompilation (up to a minute per program and size on a
   2-core CPU). Otherwise: the grown width and programs.
   """
-  cfg = post_static[1]
+  cfg = compiled[1]
   need = int(counts.max(initial=0)) + cfg.shortcut_iters * (cfg.max_extend_steps - 1)
   if need <= 2 * cfg.capacity:
-    return post_static, 2 * cfg.capacity
+    return compiled, 2 * cfg.capacity
   return static, 2 * static[1].capacity
 
 
-def _postprocess(static, state, params, lower, upper, status, post_static=None
+def _postprocess(static, compiled, state, params, lower, upper, status
                  ) -> tuple[list[np.ndarray], np.ndarray]:
   """-> densified paths (B ragged (L_b, n)) and status with REJECTED applied.
 
-  ``static``: the search's (after growth, its grown config); ``post_static``: the
-  config the post-processing programs were compiled with (default ``static``).
+  ``static``: the search's (after growth, its grown config); ``compiled``: the
+  one the post-processing programs were compiled with before the search.
   """
   node_paths, counts = (np.array(x) for x in sharding.to_host(_extract(state)))
-  static, width = _post_width(static if post_static is None else post_static, static,
-                              counts)
+  static, width = _post_width(compiled, static, counts)
   node_paths = node_paths[:, :width]
   if static[1].shortcut_iters > 0:
     _shortcut_rows(static, node_paths, counts, sharding.to_host(state.key),
@@ -831,8 +830,8 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
       progress(Progress(elapsed, status[:num], iterations[:num]))
 
   post_start = time.perf_counter()
-  paths, status = _postprocess(static, state, params, lower, upper,
-                               np.asarray(status), post_static=compiled)
+  paths, status = _postprocess(static, compiled, state, params, lower, upper,
+                               np.asarray(status))
   status, paths, time_s = status[:num], paths[:num], time_s[:num]
   iterations, steps, tree_sizes = sharding.unpad(sharding.to_host(
       (state.iteration, state.total_steps, state.trees.size)), pad)
