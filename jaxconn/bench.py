@@ -31,7 +31,8 @@ Outputs under ``--out`` (default results/):
 
   <task>/<planner>_<strategy>.json   one record per (task, planner, strategy)
   <task>/paths/<planner>_<strategy>_<scene>.npz   waypoints (L, n) float32: ``load_path``
-  scenes_xml/<task>_<scene>.xml      the scene MJCF (obstacles placed)
+  scenes_xml/<task>_<scene>.xml      the scene MJCF: its obstacles, including
+  scenes_xml/<task>_base-<hash>.xml  the task's shared part (``Task.export_xml``)
   table1.md, table2.md               Panda / Tocabi tables beside the paper's
   success_rates.png                  bar chart of success rates
 
@@ -360,10 +361,12 @@ def prepare_queries(task, scenes, todo: Sequence[Query], records: dict[str, dict
     # left by other scene files would otherwise be reused, and the records would point at
     # the wrong obstacles.
     xml[i] = out / "scenes_xml" / f"{task.name}_{i}.xml"
+    # Each file holds the scene's obstacles and includes the task's shared base (the arms,
+    # object and fixed geometry: 140 KB for triple), written once beside it.
     if hasattr(scenes, "export_xml"):
-      scenes.export_xml(i, xml[i])
+      scenes.export_xml(i, xml[i], shared_base=True)
     else:
-      task.export_xml(xml[i], obstacles=np.asarray(scenes.obstacles[i]))
+      task.export_xml(xml[i], obstacles=np.asarray(scenes.obstacles[i]), shared_base=True)
 
   # Candidates the planner accepts as start / goal.
   params = [ptasks.scene_params(task, np.asarray(scenes.obstacles[i])) for i in pending]

@@ -361,9 +361,11 @@ class Scenes:
     """(S, 2) int: [start, goal] candidate counts per scene."""
     return np.stack([self.start_mask.sum(1), self.goal_mask.sum(1)], axis=1)
 
-  def export_xml(self, i: int, path: str | os.PathLike, layers: Sequence[str] = ("mount", "scene")) -> str:
-    """Writes the standalone MJCF of scene i (fixed geometry + its obstacles); returns the path."""
-    return self.task.export_xml(path, obstacles=self.obstacles[i], layers=layers)
+  def export_xml(self, i: int, path: str | os.PathLike, layers: Sequence[str] = ("mount", "scene"),
+                 *, shared_base: bool = False) -> str:
+    """Writes the MJCF of scene i (fixed geometry + its obstacles; ``shared_base``: see
+    ``Task.export_xml``); returns the path."""
+    return self.task.export_xml(path, obstacles=self.obstacles[i], layers=layers, shared_base=shared_base)
 
   def arrays(self) -> dict:
     return dict(obstacles=self.obstacles, start_pos=self.start_pos, start_mat=self.start_mat,

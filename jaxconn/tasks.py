@@ -392,9 +392,18 @@ class Task:
                          f"[{self.lower[j]:.4f}, {self.upper[j]:.4f}]; clip or re-sample it")
     return q
 
-  def export_xml(self, path: str | os.PathLike, obstacles=None, layers: Sequence[str] = ("mount", "scene")) -> str:
-    """Writes a standalone MJCF of this scene (qpos = q); returns the path. Atomic; a file
-    (or a link to one) that already holds exactly this MJCF is left as it is."""
+  def export_xml(self, path: str | os.PathLike, obstacles=None, layers: Sequence[str] = ("mount", "scene"),
+                 *, shared_base: bool = False) -> str:
+    """Writes the MJCF of this scene (qpos = q); returns the path. Atomic; a file (or a link
+    to one) that already holds exactly this MJCF is left as it is.
+
+    By default the file is standalone. With ``shared_base`` it holds only the obstacle boxes
+    and their collision pairs and includes ``<task>_base-<sha256[:8]>.xml``, written beside it,
+    with everything else (arms, held object, fixed geometry): what the benchmark's per-scene
+    files use, so that 100 scenes share one copy of the robot (``split_scene_xml``). MuJoCo
+    compiles both forms to the same model, up to the order of the collision pairs
+    (``model_differences``).
+    """
     spec = self.spec.copy()
     boxes, active = self.scene_boxes(obstacles, layers)
     names = [b.name for b in self.boxes] + list(self.obstacle_geoms)
@@ -406,13 +415,10 @@ class Task:
         g.pos, g.size = PARKED[0].tolist(), PARKED[1].tolist()
     xml = spec.to_xml()
     path = os.fspath(path)
-    try:
-      with open(path, encoding="utf-8") as f:
-        if f.read() == xml:
-          return path
-    except (OSError, UnicodeDecodeError):
-      pass
-    atomic_write(path, lambda f: f.write(xml))
+    if shared_base:
+      base_name, base, xml = split_scene_xml(xml, self.obstacle_geoms)
+      _write_if_changed(os.path.join(os.path.dirname(path), base_name), base)
+    _write_if_changed(path, xml)
     return path
 
   def mj_model(self, obstacles=None, layers: Sequence[str] = ("mount", "scene")) -> mujoco.MjModel:
@@ -428,6 +434,89 @@ class Task:
       model.geom_rbound[gid] = np.linalg.norm(model.geom_size[gid])
       model.geom_aabb[gid] = np.concatenate([np.zeros(3), model.geom_size[gid]])
     return model
+
+
+def _write_if_changed(path: str, text: str) -> None:
+  """Atomic write, skipped when the file (or a link's target) already holds ``text``."""
+  try:
+    with open(path, encoding="utf-8") as f:
+      if f.read() == text:
+        return
+  except (OSError, UnicodeDecodeError):
+    pass
+  atomic_write(path, lambda f: f.write(text))
+
+
+def split_scene_xml(xml: str, obstacle_geoms: Sequence[str]) -> tuple[str, str, str]:
+  """Splits a standalone scene MJCF into (base file name, base MJCF, scene MJCF).
+
+  The scene MJCF keeps the world geoms named in ``obstacle_geoms`` and the ``<pair>``
+  elements that name one of them, and includes the base, which holds all the rest and
+  compiles on its own. The base's name carries a hash of its text, so scenes exported by
+  different versions of a model never share a base by accident.
+  """
+  import hashlib
+  import xml.etree.ElementTree as ET
+  root = ET.fromstring(xml)
+  if root.tag != "mujoco" or root.find("include") is not None:
+    raise ValueError("split_scene_xml needs a standalone <mujoco> model (no <include>); "
+                     "export it with Task.export_xml(..., shared_base=False)")
+  wanted = set(obstacle_geoms)
+  world = root.find("worldbody")
+  geoms = [] if world is None else [g for g in world.findall("geom") if g.get("name") in wanted]
+  if len(geoms) != len(wanted):
+    missing = sorted(wanted - {g.get("name") for g in geoms})
+    raise ValueError(f"the MJCF has no world geom named {', '.join(missing)}: not a scene "
+                     "exported by Task.export_xml, or exported for another task")
+  for g in geoms:
+    world.remove(g)
+  pairs = []
+  for contact in root.findall("contact"):
+    for p in contact.findall("pair"):
+      if p.get("geom1") in wanted or p.get("geom2") in wanted:
+        contact.remove(p)
+        pairs.append(p)
+  ET.indent(root, "  ")
+  base = ET.tostring(root, encoding="unicode") + "\n"
+  model = root.get("model", "scene")
+  base_name = f"{model}_base-{hashlib.sha256(base.encode()).hexdigest()[:8]}.xml"
+  scene = ET.Element("mujoco", model=model)
+  scene.append(ET.Comment(f" The obstacles of one scene; {base_name} holds the arms, the held "
+                          "object and the fixed geometry. "))
+  ET.SubElement(scene, "include", file=base_name)
+  ET.SubElement(scene, "worldbody").extend(geoms)
+  if pairs:
+    ET.SubElement(scene, "contact").extend(pairs)
+  ET.indent(scene, "  ")
+  return base_name, base, ET.tostring(scene, encoding="unicode") + "\n"
+
+
+def model_differences(a: mujoco.MjModel, b: mujoco.MjModel) -> list[str]:
+  """Names of the ``MjModel`` arrays in which two models differ, with the collision pairs
+  compared as a set (``"pairs"``; a split scene lists its obstacles' pairs last); [] when
+  they are the same model."""
+  def arrays(model):
+    out = {}
+    for k in dir(model):
+      if not k.startswith("_"):
+        try:
+          v = getattr(model, k)
+        except Exception:  # accessors that need arguments
+          continue
+        if isinstance(v, np.ndarray):
+          out[k] = v
+    return out
+
+  x, y = arrays(a), arrays(b)
+  bad = sorted(set(x) ^ set(y))
+  for k in sorted(set(x) & set(y)):
+    if k not in ("pair_geom1", "pair_geom2", "pair_signature") and (
+        x[k].shape != y[k].shape or not np.array_equal(x[k], y[k])):
+      bad.append(k)
+  pairs = lambda m: sorted(zip(m.pair_geom1.tolist(), m.pair_geom2.tolist()))
+  if pairs(a) != pairs(b):
+    bad.append("pairs")
+  return bad
 
 
 def _rz(a):

@@ -46,8 +46,8 @@ class StandInScenes:
   def fingerprint(self) -> str:  # jaxconn.scenes.Scenes.fingerprint's role
     return self.fp
 
-  def export_xml(self, i, path):
-    return tasks.get_task(self.task_name).export_xml(path, obstacles=self.obstacles[i])
+  def export_xml(self, i, path, **kw):
+    return tasks.get_task(self.task_name).export_xml(path, obstacles=self.obstacles[i], **kw)
 
 
 def stand_in_scenes(name, num=2, seed=0, restarts=8, draws=128, near_goal=None):
@@ -284,12 +284,12 @@ def test_record_survives_partial_runs(tmp_path, fo_scenes):
   stale.write_text("<mujoco/>")
   bench.run_task(name, num_scenes=2, **kw)
   assert calls == [2, 2]  # scene 0 then only scene 1
-  fresh = scenes.export_xml(1, tmp_path / "fresh.xml")
+  fresh = scenes.export_xml(1, tmp_path / "fresh.xml", shared_base=True)
   assert stale.read_text() == pathlib.Path(fresh).read_text()  # re-exported, not reused
   # A file (or a link to one) that already holds this MJCF is not rewritten.
   stale.unlink()
   stale.symlink_to(pathlib.Path("..") / "fresh.xml")
-  scenes.export_xml(1, stale)
+  scenes.export_xml(1, stale, shared_base=True)
   assert stale.is_symlink() and stale.read_text() == pathlib.Path(fresh).read_text()
   path = bench.record_path(tmp_path, name, "cbirrt", "joint")
   rec = json.loads(path.read_text())

@@ -1,5 +1,7 @@
 """Registry, exported scenes, and one smoke test over every task (build, jit, FK, project, collide, IK)."""
 
+import os
+
 import jax
 import jax.numpy as jnp
 import mujoco
@@ -53,6 +55,36 @@ def test_smoke(name, tmp_path):
   mujoco.mj_kinematics(model, data)
   np.testing.assert_allclose(data.site_xpos[task.tool_sites], tp[0], atol=1e-5)
   assert model.npair == len(task.xml_pairs)
+
+
+@pytest.mark.parametrize("name", sorted(EXPECTED))
+def test_shared_base_export_compiles_to_the_standalone_model(name, tmp_path):
+  """Per-scene files that include one shared base: MuJoCo compiles them to the standalone
+  export's model (every MjModel array; the pairs as a set: the obstacles' come last); the
+  base is written once and compiles alone."""
+  task = tasks.get_task(name)
+  rng = np.random.default_rng(0)
+  scenes = [np.stack([np.stack([rng.uniform(-0.5, 0.5, 3) + [0.5, 0.0, 1.0], rng.uniform(0.02, 0.08, 3)])
+                      for _ in range(tasks.NUM_OBSTACLES)]) for _ in range(2)]
+  for i, obs in enumerate(scenes):
+    full = mujoco.MjModel.from_xml_path(task.export_xml(tmp_path / f"full{i}.xml", obstacles=obs))
+    split = task.export_xml(tmp_path / f"scene{i}.xml", obstacles=obs, shared_base=True)
+    part = mujoco.MjModel.from_xml_path(split)
+    assert tasks.model_differences(full, part) == []
+    assert full.npair == part.npair == len(task.xml_pairs)
+    assert not np.array_equal(full.pair_geom1, part.pair_geom1)  # the obstacles' pairs come last
+    obstacle_ids = [full.geom(g).id for g in task.obstacle_geoms]
+    np.testing.assert_allclose(part.geom_pos[obstacle_ids], obs[:, 0], rtol=1e-5)  # to_xml: 6 digits
+    np.testing.assert_allclose(part.geom_size[obstacle_ids], obs[:, 1], rtol=1e-5)
+    assert os.path.getsize(split) < os.path.getsize(tmp_path / f"full{i}.xml") / 3
+  bases = sorted(p.name for p in tmp_path.glob(f"{name}_base-*.xml"))
+  assert len(bases) == 1  # both scenes include the same base
+  base = mujoco.MjModel.from_xml_path(str(tmp_path / bases[0]))
+  assert base.nq == task.n and base.ngeom == full.ngeom - tasks.NUM_OBSTACLES
+  with pytest.raises(ValueError, match="no <include>"):
+    tasks.split_scene_xml((tmp_path / "scene0.xml").read_text(), task.obstacle_geoms)
+  with pytest.raises(ValueError, match="no world geom named obstacle9"):
+    tasks.split_scene_xml((tmp_path / "full0.xml").read_text(), ["obstacle9"])
 
 
 def test_tocabi_names_follow_public_model():

@@ -1,0 +1,1 @@
+../per_query/scenes_xml/fixed_orientation_base-68898917.xml

@@ -1,0 +1,1 @@
+../per_query/scenes_xml/dual_fixed_base-51860617.xml
