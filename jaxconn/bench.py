@@ -470,6 +470,7 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
              disable=not progress, dynamic_ncols=True)
   plan_fn = plan_fn or cbirrt.plan
   root = jax.random.PRNGKey(seed)
+  planned = 0
   for group in groups:
     batch = [q for q in plannable if q.scene in set(group)]
     if not batch:
@@ -488,8 +489,9 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
           p.status == cbirrt.Status.SOLVED)), refresh=False)
       bar.refresh()
 
-    log(f"[bench] {task_name}: planning {len(batch)} queries ({len(group)} scenes) "
-        f"in one batch, {time_limit:g} s limit (compiling first)")
+    scenes_txt = f"scene {group[0]}" if len(group) == 1 else f"{len(group)} scenes, {group[0]}-{group[-1]}"
+    log(f"[bench] {task_name}: planning {len(batch)} queries ({scenes_txt}) in one batch, "
+        f"{time_limit:g} s limit" + (" (compiling first)" if not planned else ""))
     res = plan_fn(fns, cfg, starts, goals, bparams, task.lower, task.upper, keys,
                   time_limit=float(time_limit), progress=on_progress if progress else None)
     bar.n = done0 + len(batch)
@@ -502,6 +504,13 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
       _store(records[q.strategy], q, task_name, scenes, xml[q.scene], out,
              (res, b, info), smask[row[q.scene]].sum(), gmask[row[q.scene]].sum(),
              starts[b], goals[b])
+    planned += len(batch)
+    if not progress:  # the bar's part: one line per query
+      for q in batch:
+        e = records[q.strategy]["queries"][str(q.scene)]
+        t = "?" if e["time_s"] is None else f"{e['time_s']:.2f}"
+        log(f"[bench] {task_name} scene {q.scene} {q.strategy}: {e['status']} after {t} s, "
+            f"{e['iterations']:,} iterations ({planned} of {len(plannable)})")
     if check:
       _check_sample(records, batch, task, out, check, seed, check_lib, starts, goals)
     for s in strategies:

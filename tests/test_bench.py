@@ -355,6 +355,10 @@ def test_raising_the_tree_ceiling_replans_only_full_queries(tmp_path, fo_scenes)
   bench.run_task(name, num_scenes=2, max_capacity=4096, log=logs.append, **kw)
   assert calls == [(2, 512), (1, 4096)]  # only scene 1 again
   assert any("512 -> 4096" in m and "scenes 1" in m for m in logs)
+  # Without the bar, each planned query gets a line; the first batch says it compiles.
+  done = [m for m in logs if m.startswith(f"[bench] {name} scene 1 joint: SOLVED after ")]
+  assert len(done) == 1 and done[0].endswith("iterations (1 of 1)")
+  assert any("(scene 1) in one batch" in m and "compiling first" in m for m in logs)
   new = json.loads(path.read_text())
   assert new["queries"]["0"] == rec["queries"]["0"]
   assert new["queries"]["1"]["status"] == "SOLVED"
