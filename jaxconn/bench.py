@@ -1,7 +1,7 @@
 r"""Start / goal selection benchmark (Tables I and II of the paper).
 
     python -m jaxconn.bench [--task dual,dual_fixed] [--strategy random,joint,feature] \
-        [--planner cbirrt] [--scenes 100] [--time-limit 100] [--checkpoint runs/{task}] \
+        [--planner cbirrt|latent] [--scenes 100] [--time-limit 100] [--checkpoint runs/{task}] \
         [--train-config-arg quick] [--out results]
 
 For each task: load its seeded scenes (``jaxconn.scenes.load_scenes``: 3
@@ -17,6 +17,15 @@ would reject): ``random`` a uniform start and a uniform goal (seeded per
 scene), ``joint`` the pair with the smallest ``||q_s - q_g||``, ``feature`` the
 pair with the smallest feature distance of the task's trained FeatureModel
 (``--checkpoint``; trained first with ``jaxconn.train`` if missing).
+
+Planners: ``cbirrt`` (``jaxconn.planning.cbirrt``) and ``latent``, the
+latent-space bidirectional RRT of the paper's "Latent Motion" columns: the same
+planner code steering in the latent space of the task's VAE
+(``jaxconn.latent``, ``<checkpoint>/latent/latent.bundle``, trained first from
+the run's dataset if missing) with the same joint-space checks
+(``cbirrt.LatentChart``); its records are ``latent_<strategy>.json`` and its
+tables ``table1_latent.md`` / ``table2_latent.md`` beside the paper's Latent
+Motion numbers.
 
 Time: the limit is the wall clock of the batch's search (compilation
 excluded): every query of the batch gets ``--time-limit`` seconds, and a
@@ -35,6 +44,7 @@ Outputs under ``--out`` (default results/):
   scenes_xml/<task>_base-<hash>.xml  the task's shared part (``Task.export_xml``)
   table1.md, table2.md               Panda / Tocabi tables beside the paper's
   success_rates.png                  bar chart of success rates
+  table1_latent.md, ...              the same for ``--planner latent``
 
 Record (JSON): ``format`` 'jaxconn-bench', ``version``, ``task``,
 ``planner``, ``strategy``, ``settings`` (must match on resume; ``settings.scenes`` is the
@@ -74,7 +84,7 @@ import numpy as np
 from jaxconn import _io
 from jaxconn._io import atomic_write
 
-__all__ = ["PAPER_CBIRRT", "PANDA_TASKS", "PEER_PLANNERS", "STRATEGIES", "TOCABI_TASKS",
+__all__ = ["PAPER_CBIRRT", "PAPER_LATENT", "PANDA_TASKS", "PEER_PLANNERS", "STRATEGIES", "TOCABI_TASKS",
            "add_query_args", "main", "prepare_queries", "run_task", "select_pairs",
            "write_tables"]
 
@@ -110,6 +120,22 @@ PAPER_CBIRRT = {
     "tocabi_dual_fixed": {"random": (25.963, 25.951, 18), "joint": (35.778, 25.378, 65),
                           "feature": (38.341, 26.326, 80)},
 }
+
+
+# The paper's Latent Motion results (Table I; Table II has none): (time mean, std, success %).
+PAPER_LATENT = {
+    "fixed_orientation": {"random": (2.944, 5.996, 94), "joint": (8.230, 16.891, 99),
+                          "feature": (1.808, 3.702, 100)},
+    "dual": {"random": (4.700, 7.904, 90), "joint": (2.510, 5.554, 100),
+             "feature": (1.805, 3.156, 100)},
+    "dual_fixed": {"random": (1.982, 2.261, 46), "joint": (2.092, 2.510, 99),
+                   "feature": (1.672, 1.615, 100)},
+    "triple": {"random": (2.762, 3.834, 30), "joint": (1.906, 2.533, 76),
+               "feature": (1.500, 1.371, 84)},
+}
+PAPER = {"cbirrt": PAPER_CBIRRT, "latent": PAPER_LATENT}
+# The latent planner's chart settings (cbirrt.LatentChart; recorded in the settings).
+LATENT_DEFAULTS = {"step": 0.1, "jump_prob": 0.1, "sample_scale": 1.0}
 
 
 class BenchError(RuntimeError):
@@ -405,20 +431,19 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
              check: int = 10, capacity: int = 32768, max_capacity: int = 262144,
              progress: bool = True,
              planner_overrides: dict | None = None, scenes_path: str | None = None,
-             plan_fn: Callable | None = None, log=print) -> dict[str, dict]:
+             plan_fn: Callable | None = None, latent: dict | None = None,
+             log=print) -> dict[str, dict]:
   """Runs (or resumes) one task's queries; -> {strategy: record}.
 
   ``scenes`` overrides ``load_scenes(task_name, scenes_path)``;
   ``planner_overrides`` are ``CBiRRTConfig`` fields (recorded in the
   settings); ``plan_fn`` overrides
   ``cbirrt.plan`` (same signature; tests); ``check`` successful paths per
-  strategy are re-checked with ``PathChecker`` (seeded sample).
+  strategy are re-checked with ``PathChecker`` (seeded sample); ``latent``
+  overrides ``LATENT_DEFAULTS`` (the latent planner's chart settings).
   """
-  if planner != "cbirrt":
-    raise NotImplementedError(
-        f"planner {planner!r}: not implemented: latent motion planner "
-        "(only 'cbirrt' is available)" if planner == "latent" else
-        f"unknown planner {planner!r}; use one of {PLANNERS}")
+  if planner not in PLANNERS:
+    raise ValueError(f"unknown planner {planner!r}; use one of {PLANNERS}")
   for s in strategies:
     if s not in STRATEGIES:
       raise ValueError(f"unknown strategy {s!r}; use one of {STRATEGIES}")
@@ -438,10 +463,21 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
   num = min(int(num_scenes), len(scenes.obstacles))
   cfg = ptasks.planner_config(**{"capacity": capacity, "max_capacity": max_capacity,
                                  **(planner_overrides or {})})
-  fns = ptasks.task_fns(task)
+  fns = base_fns = ptasks.task_fns(task)
   settings = {"time_limit": float(time_limit), "seed": int(seed),
               "tol": ptasks.DEFAULT_TOL, "margin": ptasks.DEFAULT_MARGIN,
               "planner_config": dataclasses.asdict(cfg), "scenes": scenes_id(scenes)}
+  if planner == "latent":
+    from jaxconn import latent as latent_lib
+    chart_kw = {**LATENT_DEFAULTS, **(latent or {})}
+    try:
+      lm, lbundle = latent_lib.ensure_latent(task_name, checkpoint.format(task=task_name),
+                                             progress=progress, log=log)
+    except (FileNotFoundError, ValueError) as e:
+      raise BenchError(str(e)) from e
+    fns = ptasks.latent_fns(task, lm.chart(**chart_kw))
+    settings["latent"] = {**chart_kw, "latent_dim": lm.latent_dim,
+                          "bundle_sha256": lm.header["payload_sha256"]}
   env = environment()
   records, heads = {}, {}
   for s in strategies:
@@ -454,7 +490,7 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
     log(f"[bench] {task_name}: all {num} scenes x {len(strategies)} strategies done")
     return records
 
-  prep = prepare_queries(task, scenes, todo, records, out, fns, seed=seed,
+  prep = prepare_queries(task, scenes, todo, records, out, base_fns, seed=seed,
                          checkpoint=checkpoint, train_arg=train_arg, log=log)
   pending, xml, row, batch_params = prep.pending, prep.xml, prep.row, prep.params
   sq, gq, smask, gmask = prep.start_q, prep.goal_q, prep.start_mask, prep.goal_mask
@@ -515,6 +551,8 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
       _check_sample(records, batch, task, out, check, seed, check_lib, starts, goals)
     for s in strategies:
       records[s]["environment"] = env
+      if planner == "latent":
+        records[s]["latent_model"] = lbundle
       _write_json(record_path(out, task_name, planner, s), records[s])
   bar.close()
   return records
@@ -600,22 +638,26 @@ def write_tables(out: str | os.PathLike = "results", planner: str = "cbirrt") ->
   out = pathlib.Path(out)
   recs = _read_records(out, planner)
   peers = {p: r for p in PEER_PLANNERS if p != planner and (r := _read_records(out, p))}
+  if planner == "latent":
+    peers = {}  # the peers ran CBiRRT's pairs against CBiRRT; their columns stay in table1.md
+  paper, suffix = PAPER.get(planner, PAPER_CBIRRT), "" if planner == "cbirrt" else f"_{planner}"
+  paper_name = "Latent Motion" if planner == "latent" else "CBiRRT"
   written = []
   for name, task_list, title in (
-      ("table1.md", PANDA_TASKS, "Table I: Franka Panda"),
-      ("table2.md", TOCABI_TASKS, "Table II: Tocabi")):
+      (f"table1{suffix}.md", PANDA_TASKS, "Table I: Franka Panda"),
+      (f"table2{suffix}.md", TOCABI_TASKS, "Table II: Tocabi")):
     # tasks with our records, then (CBiRRT cells empty) tasks only a peer ran
     present = [t for t in task_list if t in recs or (recs and any(t in r for r in peers.values()))]
     if not present:
       continue
     cols = [p for p, r in peers.items() if any(t in r for t in present)]
-    lines = [f"# {title} — start/goal selection with {planner.upper()} (ours vs paper)", ""]
+    lines = [f"# {title} — start/goal selection with {planner_title(planner)} (ours vs paper)", ""]
     for t in present:
       lines += [_settings_line(t, recs[t], planner)] if t in recs else []
       lines += [_settings_line(t, peers[p][t], p) for p in cols if t in peers[p]]
     lines += ["", "Times: mean ± std over successful queries (s; ours: time inside "
-              "the batched call, see jaxconn.bench). Paper: CBiRRT, 100 scenes, 100 s, "
-              "RTX 4080. Check: successful paths re-checked with MuJoCo (passed/checked)."
+              f"the batched call, see jaxconn.bench). Paper: {paper_name}, 100 scenes, 100 s, "
+              "RTX 4080 ('-': not in the paper). Check: successful paths re-checked with MuJoCo (passed/checked)."
               + "".join(f" {PEER_PLANNERS[p]}: bench/peers, same scenes, pairs and limit, "
                         "one query at a time." for p in cols),
               "",
@@ -628,7 +670,7 @@ def write_tables(out: str | os.PathLike = "results", planner: str = "cbirrt") ->
       for s in STRATEGIES:
         if not (s in recs.get(t, {}) or any(s in peers[p].get(t, {}) for p in cols)):
           continue
-        pm, ps, pr = PAPER_CBIRRT[t][s]
+        pm, ps, pr = paper.get(t, {}).get(s, (math.nan, math.nan, "-"))
         if s in recs.get(t, {}):
           st = _stats(recs[t][s])
           length = "-" if not math.isfinite(st["length"]) else f"{st['length']:.2f}"
@@ -643,12 +685,12 @@ def write_tables(out: str | os.PathLike = "results", planner: str = "cbirrt") ->
                          f"{_fmt(pst['mean'], pst['std'])} | {_rate(pst)} "
                          f"(n {pst['n']}, check {pst['check_ok']}/{pst['checked']}) | ")
         lines.append(f"| {TASK_NAMES[t]} | {STRATEGY_NAMES[s]} | {ours}{peer_cells}"
-                     f"{pm:.3f} ± {ps:.3f} | {pr} |")
+                     f"{_fmt(pm, ps)} | {pr} |")
     path = out / name
     atomic_write(path, lambda f: f.write("\n".join(lines) + "\n"))
     written.append(path)
   if recs:
-    written.append(_bar_chart(out, recs, peers))
+    written.append(_bar_chart(out, recs, peers, planner))
   return written
 
 
@@ -668,20 +710,25 @@ def _settings_line(task: str, task_recs: dict, planner: str) -> str:
     step += (f", trees of {cfg['capacity']:,} nodes" +
              (f" growing to {cfg['max_capacity']:,}" if grow else ""))
   who = "" if planner == "cbirrt" else f" {PEER_PLANNERS.get(planner, planner)}"
+  if "latent" in st:
+    la = st["latent"]
+    step += (f"; latent planner: d {la['latent_dim']}, latent step {la['step']:g}, "
+             f"joint-space jumps {la['jump_prob']:g}, model {la['bundle_sha256'][:8]}")
   commands = " + ".join(f"`{c}`" for c in dict.fromkeys(
       r.get("environment", {}).get("command") for r in task_recs.values()))
   versions = "".join(f", {k} {env[k]}" for k in ("ompl",) if k in env)
   return (f"- `{task}`{who}: device {env.get('device')}, jax {env.get('jax')}, mujoco "
           f"{env.get('mujoco')}{versions}, commit {env.get('git_commit')}; "
           f"{max(_stats(r)['n'] for r in task_recs.values())} scenes, "
-          f"{st['time_limit']:g} s limit ({'batch wall clock' if planner == 'cbirrt' else 'per query'}), "
+          f"{st['time_limit']:g} s limit ({'batch wall clock' if planner in PLANNERS else 'per query'}), "
           f"tol {st['tol']:g}, margin {st['margin']:g} m, {step}; "
           f"command {commands}")
 
 
-def _bar_chart(out: pathlib.Path, recs, peers: dict | None = None) -> pathlib.Path:
+def _bar_chart(out: pathlib.Path, recs, peers: dict | None = None,
+               planner: str = "cbirrt") -> pathlib.Path:
   """success_rates.png: per task and strategy, ours, each peer planner's (where it ran the
-  task) and the paper's CBiRRT rate side by side; legend below the axes."""
+  task) and the paper's rate (of the same planner) side by side; legend below the axes."""
   import matplotlib
   matplotlib.use("Agg")
   import matplotlib.pyplot as plt
@@ -700,7 +747,8 @@ def _bar_chart(out: pathlib.Path, recs, peers: dict | None = None) -> pathlib.Pa
       if who is None:
         rates = [_stats(recs[t][s])["rate"] if s in recs[t] else np.nan for t in present]
       elif who == "paper":
-        rates = [PAPER_CBIRRT[t][s][2] for t in present]
+        rates = [PAPER.get(planner, PAPER_CBIRRT).get(t, {}).get(s, (0, 0, np.nan))[2]
+                 for t in present]
       else:
         rates = [_stats(peers[who][t][s])["rate"] if s in peers[who].get(t, {}) else np.nan
                  for t in present]
@@ -710,16 +758,21 @@ def _bar_chart(out: pathlib.Path, recs, peers: dict | None = None) -> pathlib.Pa
   ax.set_xticks(np.arange(len(present)), [t.replace("_", "\n") for t in present], fontsize=8)
   ax.set_ylabel("success rate (%)")
   ax.set_ylim(0, 105)
-  ax.set_title("Success rate by start/goal selection (CBiRRT" +
+  ax.set_title(f"Success rate by start/goal selection ({planner_title(planner)}" +
                "".join(f", {PEER_PLANNERS[p]}" for p in peers) + ")", fontsize=10)
   fig.legend(*ax.get_legend_handles_labels(), fontsize=7, ncol=len(STRATEGIES),
              loc="lower center", bbox_to_anchor=(0.5, 0.0), frameon=False)
   fig.tight_layout(rect=(0, 0.03 + 0.045 * len(series), 1, 1))
   try:
-    return atomic_write(out / "success_rates.png",
+    name = "success_rates.png" if planner == "cbirrt" else f"success_rates_{planner}.png"
+    return atomic_write(out / name,
                         lambda f: fig.savefig(f, dpi=120, format="png"), mode="wb")
   finally:
     plt.close(fig)
+
+
+def planner_title(planner: str) -> str:
+  return {"cbirrt": "CBiRRT", "latent": "latent planner"}.get(planner, planner)
 
 
 # ------------------------------------------------------------------- CLI ---
@@ -759,7 +812,13 @@ def main(argv: Sequence[str] | None = None) -> int:
                               formatter_class=argparse.RawDescriptionHelpFormatter)
   add_query_args(p, task_default=",".join(ALL_TASKS),
                  time_help="seconds per query = wall clock of the batched search")
-  p.add_argument("--planner", default="cbirrt", help="cbirrt (latent: not implemented)")
+  p.add_argument("--planner", default="cbirrt",
+                 help="cbirrt, or latent (the latent-space planner; its VAE is "
+                      "<checkpoint>/latent/latent.bundle, trained first if missing)")
+  p.add_argument("--latent-step", type=float, default=LATENT_DEFAULTS["step"],
+                 help="latent planner: longest step in the latent space")
+  p.add_argument("--jump-prob", type=float, default=LATENT_DEFAULTS["jump_prob"],
+                 help="latent planner: probability an extension steers in joint space")
   p.add_argument("--batch-scenes", type=int, default=0,
                  help="scenes per batched plan call (0: all in one); a call holds these "
                  "scenes' queries of every --strategy given, so for one query at a time "
@@ -777,9 +836,6 @@ def main(argv: Sequence[str] | None = None) -> int:
   if args.planner not in PLANNERS:
     raise SystemExit(f"jaxconn.bench: unknown planner {args.planner!r}; valid: "
                      f"{', '.join(PLANNERS)}")
-  if args.planner != "cbirrt":
-    raise SystemExit("jaxconn.bench: not implemented: latent motion planner "
-                     "(use --planner cbirrt)")
   if not args.tables_only:
     for t in tasks_:
       try:
@@ -789,7 +845,8 @@ def main(argv: Sequence[str] | None = None) -> int:
                  batch_scenes=args.batch_scenes or None, check=args.check,
                  capacity=args.capacity, max_capacity=args.max_capacity,
                  progress=not args.no_progress,
-                 scenes_path=args.scenes_path)
+                 scenes_path=args.scenes_path,
+                 latent={"step": args.latent_step, "jump_prob": args.jump_prob})
       except BenchError as e:
         raise SystemExit(f"jaxconn.bench: {e}") from e
   for path in write_tables(args.out, args.planner):

@@ -36,8 +36,8 @@ from jaxconn import sharding
 from jaxconn._io import atomic_write
 from jaxconn.nn.models import ConnectivityModel
 
-__all__ = ["BUNDLE_NAME", "BundleError", "FeatureModel", "read_bundle",
-           "save_bundle"]
+__all__ = ["BUNDLE_NAME", "BundleError", "FeatureModel", "check_configurations",
+           "read_bundle", "restore_variables", "save_bundle"]
 
 BUNDLE_NAME = "model.bundle"
 _MAGIC = b"JAXCONN-BUNDLE\n"
@@ -61,11 +61,15 @@ def _bundle_path(path: str | os.PathLike) -> pathlib.Path:
 
 def save_bundle(path: str | os.PathLike, variables: Mapping[str, Any], *,
                 task: str, n: int, model: Mapping[str, Any],
-                extra: Mapping[str, Any] | None = None) -> pathlib.Path:
+                extra: Mapping[str, Any] | None = None,
+                kind: str = "jaxconn-bundle",
+                model_keys: tuple[str, ...] = _MODEL_KEYS) -> pathlib.Path:
   """Atomically writes {'params', 'norm'} + header; returns the file's path.
 
   ``model`` holds the ConnectivityModel fields (hidden, feature_dim,
-  proj_hidden, proj_dim); ``extra`` goes into the header as is (JSON-able).
+  proj_hidden, proj_dim), or ``model_keys`` of another model (``kind`` names
+  its format, e.g. jaxconn.latent's); ``extra`` goes into the header as is
+  (JSON-able).
   """
   path = _bundle_path(path)
   state = jax.tree_util.tree_map(
@@ -74,8 +78,8 @@ def save_bundle(path: str | os.PathLike, variables: Mapping[str, Any], *,
   payload = flax.serialization.msgpack_serialize(
       flax.serialization.to_state_dict(state))
   header = {
-      "format": "jaxconn-bundle", "version": _FORMAT_VERSION, "task": task,
-      "n": int(n), "model": {k: model[k] for k in _MODEL_KEYS},
+      "format": kind, "version": _FORMAT_VERSION, "task": task,
+      "n": int(n), "model": {k: model[k] for k in model_keys},
       "payload_bytes": len(payload),
       "payload_sha256": hashlib.sha256(payload).hexdigest(),
       "extra": dict(extra or {}),
@@ -85,11 +89,17 @@ def save_bundle(path: str | os.PathLike, variables: Mapping[str, Any], *,
   return atomic_write(path, lambda f: f.write(blob), mode="wb")
 
 
-def read_bundle(path: str | os.PathLike) -> tuple[dict, dict]:
-  """bundle file or run dir -> (header, {'params', 'norm'} of numpy arrays)."""
+def read_bundle(path: str | os.PathLike, *, kind: str = "jaxconn-bundle",
+                model_keys: tuple[str, ...] = _MODEL_KEYS,
+                fix: str | None = None) -> tuple[dict, dict]:
+  """bundle file or run dir -> (header, {'params', 'norm'} of numpy arrays).
+
+  ``kind`` / ``model_keys``: the format and model fields expected (default:
+  a FeatureModel's); ``fix`` the remedy named in errors.
+  """
   path = _bundle_path(path)
-  fix = ("re-export it by re-running `python -m jaxconn.train` on its run "
-         "directory (training resumes from the last checkpoint)")
+  fix = fix or ("re-export it by re-running `python -m jaxconn.train` on its run "
+                "directory (training resumes from the last checkpoint)")
   if not path.is_file():
     raise BundleError(f"no model bundle at {path}: pass a run directory that "
                       f"contains {BUNDLE_NAME}, or the bundle file itself")
@@ -101,13 +111,18 @@ def read_bundle(path: str | os.PathLike) -> tuple[dict, dict]:
   try:
     header = json.loads(head)
     missing = set(_HEADER_KEYS) - set(header)
-    if missing or set(_MODEL_KEYS) - set(header["model"]):
-      raise KeyError(f"missing keys {sorted(missing) or 'in model'}")
-    ok = (sep and header["format"] == "jaxconn-bundle"
-          and len(payload) == header["payload_bytes"] and
+    if missing:
+      raise KeyError(f"missing keys {sorted(missing)}")
+    wrong_kind = header["format"] != kind
+    if not wrong_kind and set(model_keys) - set(header["model"]):
+      raise KeyError("missing keys in model")
+    ok = (sep and len(payload) == header["payload_bytes"] and
           hashlib.sha256(payload).hexdigest() == header["payload_sha256"])
   except (ValueError, KeyError, TypeError, AttributeError) as e:
     raise BundleError(f"{path}: corrupt bundle header ({e}); {fix}") from e
+  if wrong_kind:
+    raise BundleError(f"{path} is a {header['format']!r} bundle, not a {kind!r} "
+                      "one: pass the bundle of the other model")
   if not ok:
     raise BundleError(f"{path}: corrupt bundle (payload size or checksum "
                       f"mismatch; truncated or modified?); {fix}")
@@ -115,6 +130,23 @@ def read_bundle(path: str | os.PathLike) -> tuple[dict, dict]:
     raise BundleError(f"{path}: bundle format {header['version']} is newer "
                       f"than this jaxconn reads ({_FORMAT_VERSION}); upgrade")
   return header, flax.serialization.msgpack_restore(payload)
+
+
+def restore_variables(expected: Any, variables: Mapping[str, Any]) -> dict:
+  """A bundle's {'params', 'norm'} checked against the module's ``eval_shape``d init."""
+  expected = {"params": expected["params"], "norm": expected["norm"]}
+  try:
+    variables = flax.serialization.from_state_dict(expected, variables)
+    bad = [jax.tree_util.keystr(k) for (k, e), v in zip(
+        jax.tree_util.tree_leaves_with_path(expected),
+        jax.tree_util.tree_leaves(variables)) if e.shape != np.shape(v)]
+  except (ValueError, KeyError, TypeError) as e:
+    raise BundleError(
+        f"bundle parameters do not match its header: {e}") from e
+  if bad:
+    raise BundleError(
+        f"bundle parameter shapes do not match its header: {bad}")
+  return variables
 
 
 def _as_host(x: Any, what: str, n: int) -> np.ndarray:
@@ -175,18 +207,7 @@ class FeatureModel:
     self.feature_dim: int = self.module.feature_dim
     expected = jax.eval_shape(self.module.init, jax.random.key(0),
                               jnp.zeros((1, self.n), jnp.float32))
-    expected = {"params": expected["params"], "norm": expected["norm"]}
-    try:
-      variables = flax.serialization.from_state_dict(expected, variables)
-      bad = [jax.tree_util.keystr(k) for (k, e), v in zip(
-          jax.tree_util.tree_leaves_with_path(expected),
-          jax.tree_util.tree_leaves(variables)) if e.shape != np.shape(v)]
-    except (ValueError, KeyError, TypeError) as e:
-      raise BundleError(
-          f"bundle parameters do not match its header: {e}") from e
-    if bad:
-      raise BundleError(
-          f"bundle parameter shapes do not match its header: {bad}")
+    variables = restore_variables(expected, variables)
     self.variables = jax.tree_util.tree_map(
         lambda x: jnp.asarray(x, jnp.float32), variables)
     self._embed = jax.jit(functools.partial(
@@ -279,3 +300,6 @@ class FeatureModel:
     if batched:
       return i, j, score
     return int(i[0]), int(j[0]), float(score[0])
+
+
+check_configurations = _as_host  # public name (jaxconn.latent)

@@ -128,15 +128,13 @@ def test_select_pairs_respect_masks_and_match_references(bundle_dir):
     bench.select_pairs("joint", starts, np.zeros_like(smask), goals, gmask)
 
 
-def test_cli_rejects_latent_and_unknown_names():
-  with pytest.raises(SystemExit, match="not implemented: latent motion planner"):
-    bench.main(["--planner", "latent", "--task", "dual"])
+def test_cli_rejects_unknown_names():
   with pytest.raises(SystemExit, match="valid: cbirrt, latent"):
     bench.main(["--planner", "rrtstar"])
   with pytest.raises(SystemExit, match="unknown task"):
     bench.main(["--task", "quadruple"])
-  with pytest.raises(NotImplementedError, match="latent motion planner"):
-    bench.run_task("dual", planner="latent")
+  with pytest.raises(ValueError, match="unknown planner 'rrtstar'"):
+    bench.run_task("dual", planner="rrtstar")
 
 
 # ------------------------------------------------------------ real tasks ---

@@ -6,6 +6,12 @@ one scene, see ``pair_grid``). It is generic over the constraint and the
 collision checker, given as pure JAX functions of ONE configuration
 (``ConstrainedFns``) and a per-problem ``params`` pytree.
 
+With ``ConstrainedFns.chart`` (a ``LatentChart``: a learned encoder / decoder
+of the manifold) the same machine is the latent-space planner of the paper's
+"Latent Motion" columns: nodes carry [q, z], samples come from the latent
+prior, extensions steer in z (or, with probability ``chart.jump_prob``, in q
+as below), and every node and edge passes exactly the checks described here.
+
 Algorithm (per problem, standard CBiRRT): tree 0 is rooted at the start, tree
 1 at the goal. Iteration i draws ``q_rand`` uniformly in the joint limits
 (projected onto the manifold when ``project_samples``), extends tree
@@ -92,8 +98,8 @@ from jaxconn.planning import path as path_lib
 from jaxconn.planning import tree as tree_lib
 
 __all__ = [
-    "CBiRRTConfig", "ConstrainedFns", "PlanResult", "PlanState", "Progress",
-    "Status", "pair_grid", "plan",
+    "CBiRRTConfig", "ConstrainedFns", "LatentChart", "PlanResult", "PlanState",
+    "Progress", "Status", "pair_grid", "plan",
 ]
 
 _EXTEND, _CONNECT = 0, 1
@@ -122,6 +128,33 @@ class Status(enum.IntEnum):
 
 
 @dataclasses.dataclass(frozen=True)
+class LatentChart:
+  """A learned chart of the constraint manifold: the latent planner's steering space.
+
+  With ``ConstrainedFns.chart`` set, ``plan`` is the latent-space bidirectional
+  RRT (the "Latent Motion" planner of the paper's Table I, after Park et al.
+  2024): every tree node holds a configuration q and a latent code z; samples
+  are drawn from the latent prior and decoded; an extension steers in the
+  latent space (nearest node by latent distance, steps of at most ``step`` in
+  z, each decoded and projected onto the manifold) or, with probability
+  ``jump_prob`` per extension, in the joint space exactly as CBiRRT does (the
+  new nodes' codes are ``encode(q)``). Every node and every edge passes the
+  same joint-space checks as CBiRRT's (projection, limits, ``valid``,
+  residual, the projected chord at ``edge_resolution``, the ``lam * step``
+  length bound in joint space), so the returned paths carry the same
+  guarantees; the chart only decides where the trees grow.
+
+  Functions of ONE point, pure JAX; hashable by identity like ``ConstrainedFns``.
+  """
+  dim: int                                  # d: latent dimension
+  encode: Callable[[jax.Array], jax.Array]  # q (n,) -> z (d,)
+  decode: Callable[[jax.Array], jax.Array]  # z (d,) -> q (n,), near the manifold
+  step: float = 0.1                         # longest latent step (latent units)
+  jump_prob: float = 0.1                    # P(an extension steers in joint space)
+  sample_scale: float = 1.0                 # latent samples ~ N(0, scale^2 I)
+
+
+@dataclasses.dataclass(frozen=True)
 class ConstrainedFns:
   """The problem's functions; one configuration each, pure JAX, vmap-able.
 
@@ -135,6 +168,8 @@ class ConstrainedFns:
   # residual(q (n,), params) -> (m,): constraint residual; None skips the
   # residual checks (then ``project``'s ok is trusted alone).
   residual: Callable[[jax.Array, Any], jax.Array] | None = None
+  # A learned chart: ``plan`` becomes the latent-space planner (``LatentChart``).
+  chart: LatentChart | None = None
 
 
 @dataclasses.dataclass(frozen=True)
@@ -183,6 +218,7 @@ class PlanState:
   target_on: jax.Array    # () bool target is on the manifold (may be landed on).
   target_slot: jax.Array  # () int32 CONNECT: target's slot in tree 1 - grow.
   link: jax.Array         # (2,) int32 solved: slots in trees 0 / 1 joined by an edge.
+  latent: jax.Array       # () bool the current extension steers in the chart's latent space.
 
 
 class Progress(NamedTuple):
@@ -228,6 +264,23 @@ def pair_grid(starts: jax.Array, goals: jax.Array) -> tuple[jax.Array, jax.Array
   """starts (S, n), goals (G, n) -> all pairs (S*G, n), (S*G, n); pair s*G + g."""
   num_s, num_g = starts.shape[0], goals.shape[0]
   return jnp.repeat(starts, num_g, axis=0), jnp.tile(goals, (num_s, 1))
+
+
+def _q(fns: ConstrainedFns, x: jax.Array) -> jax.Array:
+  """A tree node (..., W) -> its configuration (..., n) (W = n + d with a chart)."""
+  return x if fns.chart is None else x[..., :x.shape[-1] - fns.chart.dim]
+
+
+def _z(fns: ConstrainedFns, x: jax.Array) -> jax.Array:
+  """A tree node (..., n + d) of the latent planner -> its latent code (..., d)."""
+  return x[..., x.shape[-1] - fns.chart.dim:]
+
+
+def _lift(fns: ConstrainedFns, q: jax.Array) -> jax.Array:
+  """q (n,) -> its tree node: q itself, or [q, encode(q)] with a chart."""
+  if fns.chart is None:
+    return q
+  return jnp.concatenate([q, fns.chart.encode(q).astype(q.dtype)])
 
 
 # ----------------------------------------------------------------- checks ---
@@ -309,6 +362,50 @@ def _propose(fns: ConstrainedFns, cfg: CBiRRTConfig, q: jax.Array,
   return _Step(q=q_new, ok=ok, reached=ok & close, moved=ok & ~there), segments
 
 
+def _propose_chart(fns: ConstrainedFns, cfg: CBiRRTConfig, x: jax.Array,
+                   target: jax.Array, target_on: jax.Array, latent: jax.Array,
+                   params: Any, lower: jax.Array, upper: jax.Array
+                   ) -> tuple[_Step, jax.Array]:
+  """``_propose`` for the latent planner: nodes x = [q, z] (n + d,).
+
+  ``latent``: the step moves z by at most ``chart.step`` toward the target's
+  code and decodes it; otherwise q moves by at most ``cfg.step`` (CBiRRT's
+  step; the new code is ``encode(q_new)``). Either way the point is projected
+  (or lands exactly on an on-manifold target within one step), must make
+  progress in the space it steers in, and passes CBiRRT's joint-space length
+  and point checks. ``reached`` means at the target in the steering space;
+  with an on-manifold target (CONNECT's node) that is landing on it exactly.
+  """
+  chart = fns.chart
+  q, z, tq, tz = _q(fns, x), _z(fns, x), _q(fns, target), _z(fns, target)
+  dq, dz = tq - q, tz - z
+  dist = jnp.where(latent, jnp.linalg.norm(dz), jnp.linalg.norm(dq))
+  step_len = jnp.where(latent, chart.step, cfg.step)
+  there = dist <= cfg.reach_eps
+  within = dist <= step_len
+  frac = step_len / jnp.maximum(dist, cfg.reach_eps)
+  z_step = jnp.where(within, tz, z + dz * frac)
+  q_raw = jnp.where(latent, chart.decode(z_step).astype(q.dtype),
+                    jnp.where(within, tq, q + dq * frac))
+  q_proj, ok_proj = fns.project(q_raw, params)
+  land = within & target_on
+  q_new = jnp.where(land, tq, q_proj)
+  z_new = jnp.where(land, tz, jnp.where(latent, z_step,
+                                         chart.encode(q_new).astype(z.dtype)))
+  length = jnp.linalg.norm(q_new - q)
+  ok = land | jnp.asarray(ok_proj, bool)
+  ok &= jnp.where(latent, jnp.linalg.norm(tz - z_new),
+                  jnp.linalg.norm(tq - q_new)) < dist  # progress
+  ok &= length <= cfg.lam * cfg.step
+  ok &= _point_ok(fns, cfg, q_new, params, lower, upper, _STRICT)
+  x_new = jnp.where(there, x, jnp.concatenate([q_new, z_new]))
+  ok |= there
+  close = jnp.where(latent, jnp.linalg.norm(tz - _z(fns, x_new)),
+                    jnp.linalg.norm(tq - _q(fns, x_new))) <= cfg.reach_eps
+  segments = jnp.where(ok & ~there, jnp.ceil(length / _spacing(cfg)), 1)
+  return _Step(q=x_new, ok=ok, reached=ok & close, moved=ok & ~there), segments
+
+
 def _with_edge(step: _Step, edge_ok: jax.Array) -> _Step:
   """Adds the edge check's verdict to a proposed step."""
   return _Step(q=step.q, ok=step.ok & edge_ok, reached=step.reached & edge_ok,
@@ -356,13 +453,15 @@ def _init(fns: ConstrainedFns, cfg: CBiRRTConfig, start: jax.Array,
   ok = (_point_ok(fns, cfg, start, params, lower, upper, _STRICT)
         & _point_ok(fns, cfg, goal, params, lower, upper, _STRICT))
   zero = jnp.int32(0)
+  start, goal = _lift(fns, start), _lift(fns, goal)
   return PlanState(
       trees=tree_lib.init(start, goal, cfg.capacity), key=key,
       status=jnp.where(ok, Status.TIMEOUT, Status.INVALID).astype(jnp.int32),
       iteration=zero, phase=jnp.int32(_EXTEND), fresh=jnp.bool_(True),
       grow=zero, cur=zero, steps=zero, total_steps=zero, target=start,
       target_on=jnp.bool_(True),
-      target_slot=jnp.int32(-1), link=jnp.full((2,), -1, jnp.int32))
+      target_slot=jnp.int32(-1), link=jnp.full((2,), -1, jnp.int32),
+      latent=jnp.bool_(False))
 
 
 def _begin(fns: ConstrainedFns, cfg: CBiRRTConfig, s: PlanState, params: Any,
@@ -378,12 +477,23 @@ def _begin(fns: ConstrainedFns, cfg: CBiRRTConfig, s: PlanState, params: Any,
   is_ext = s.phase == _EXTEND
   out_of_budget = running & s.fresh & is_ext & (s.iteration >= max_iters)
   begin = running & s.fresh & ~out_of_budget
-  key, k_sample, k_bias = jax.random.split(s.key, 3)
+  chart = fns.chart
+  if chart is None:
+    key, k_sample, k_bias = jax.random.split(s.key, 3)
+  else:
+    key, k_sample, k_bias, k_mode = jax.random.split(s.key, 4)
 
   ext_grow = s.iteration % 2
-  q_rand = jax.random.uniform(k_sample, lower.shape, lower.dtype, lower, upper)
-  rand_on = jnp.bool_(False)
-  if cfg.project_samples:
+  if chart is not None:  # a latent sample, decoded and projected
+    z_rand = chart.sample_scale * jax.random.normal(k_sample, (chart.dim,), lower.dtype)
+    q_dec = chart.decode(z_rand).astype(lower.dtype)
+    q_proj, ok_proj = fns.project(q_dec, params)
+    rand_on = jnp.asarray(ok_proj, bool) & jnp.all(jnp.isfinite(q_proj))
+    q_rand = jnp.concatenate([jnp.where(rand_on, q_proj, q_dec), z_rand])
+  else:
+    q_rand = jax.random.uniform(k_sample, lower.shape, lower.dtype, lower, upper)
+    rand_on = jnp.bool_(False)
+  if cfg.project_samples and chart is None:
     q_proj, ok_proj = fns.project(q_rand, params)
     rand_on = jnp.asarray(ok_proj, bool) & jnp.all(jnp.isfinite(q_proj))
     q_rand = jnp.where(rand_on, q_proj, q_rand)
@@ -393,10 +503,22 @@ def _begin(fns: ConstrainedFns, cfg: CBiRRTConfig, s: PlanState, params: Any,
     rand_on |= to_root
   grow = jnp.where(is_ext, ext_grow, 1 - s.grow)
   target = jnp.where(is_ext, q_rand, s.trees.nodes[s.grow, s.cur])
-  cur = tree_lib.nearest_within(s.trees, grow, target,
-                                tree_lib.search_limits(cfg.capacity), search)
+  limits = tree_lib.search_limits(cfg.capacity)
+  latent = jnp.bool_(False)
+  if chart is None:
+    cur = tree_lib.nearest_within(s.trees, grow, target, limits, search)
+  else:  # nearest by latent distance, or by joint distance for a joint-space jump
+    width = target.shape[0]
+    latent = jax.random.uniform(k_mode) >= chart.jump_prob
+    cur = jnp.where(
+        latent,
+        tree_lib.nearest_within(s.trees, grow, target, limits, search,
+                                cols=(width - chart.dim, width)),
+        tree_lib.nearest_within(s.trees, grow, target, limits, search,
+                                cols=(0, width - chart.dim)))
   pick = lambda new, old: jnp.where(begin, new, old)
   return s.replace(
+      latent=pick(latent, s.latent),
       key=jnp.where(running, key, s.key),
       status=jnp.where(out_of_budget, Status.BUDGET, s.status).astype(jnp.int32),
       iteration=s.iteration + (begin & is_ext).astype(jnp.int32),
@@ -410,8 +532,12 @@ def _propose_tick(fns: ConstrainedFns, cfg: CBiRRTConfig, s: PlanState,
                   params: Any, lower: jax.Array, upper: jax.Array
                   ) -> tuple[_Step, jax.Array]:
   """Tick phase 2: the current extension's next step, before its edge check."""
-  step, segments = _propose(fns, cfg, s.trees.nodes[s.grow, s.cur], s.target,
-                            s.target_on, params, lower, upper)
+  x = s.trees.nodes[s.grow, s.cur]
+  if fns.chart is None:
+    step, segments = _propose(fns, cfg, x, s.target, s.target_on, params, lower, upper)
+  else:
+    step, segments = _propose_chart(fns, cfg, x, s.target, s.target_on, s.latent,
+                                    params, lower, upper)
   return step, jnp.where(s.status == Status.TIMEOUT, segments, 1)
 
 
@@ -425,8 +551,9 @@ def _commit(fns: ConstrainedFns, cfg: CBiRRTConfig, s: PlanState, step: _Step,
   CONNECT reached its target.
   """
   active = s.status == Status.TIMEOUT
-  q = s.trees.nodes[s.grow, s.cur]
-  step = _with_edge(step, _edge_ok(fns, cfg, q, step.q, params, lower, upper, edge))
+  q = _q(fns, s.trees.nodes[s.grow, s.cur])
+  step = _with_edge(step, _edge_ok(fns, cfg, q, _q(fns, step.q), params, lower,
+                                   upper, edge))
   is_ext = s.phase == _EXTEND
   joined = ~is_ext & step.reached  # CONNECT reached the other tree's node
   want = active & step.moved & ~joined
@@ -675,7 +802,7 @@ def _postprocess(static, compiled, state, params, lower, upper, status
   """
   node_paths, counts = (np.array(x) for x in sharding.to_host(_extract(state)))
   static, width = _post_width(compiled, static, counts)
-  node_paths = node_paths[:, :width]
+  node_paths = node_paths[:, :width, :lower.shape[0]]  # the latent planner's codes go
   if static[1].shortcut_iters > 0:
     _shortcut_rows(static, node_paths, counts, sharding.to_host(state.key),
                    params, lower, upper)
@@ -730,6 +857,20 @@ def _maybe_grow(state: PlanState, static, ceiling: int, largest: int, mesh,
   return state, static
 
 
+def _check_chart(chart: LatentChart, n: int, dtype) -> None:
+  """Raises ValueError naming the problem if the chart's shapes do not fit q (n,)."""
+  z = jax.eval_shape(chart.encode, jax.ShapeDtypeStruct((n,), dtype))
+  q = jax.eval_shape(chart.decode, jax.ShapeDtypeStruct((chart.dim,), dtype))
+  if z.shape != (chart.dim,) or q.shape != (n,):
+    raise ValueError(
+        f"LatentChart(dim={chart.dim}): encode maps (n,)=({n},) to {z.shape} and "
+        f"decode maps ({chart.dim},) to {q.shape}; they must give ({chart.dim},) "
+        f"and ({n},): build the chart from a model of this task")
+  if not 0.0 <= chart.jump_prob <= 1.0 or chart.step <= 0:
+    raise ValueError(f"LatentChart: need 0 <= jump_prob <= 1 and step > 0, got "
+                     f"jump_prob={chart.jump_prob}, step={chart.step}")
+
+
 def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
          goals: jax.Array, params: Any, lower: jax.Array, upper: jax.Array,
          key: jax.Array, *, time_limit: float = 100.0,
@@ -773,6 +914,8 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
   if starts.ndim != 2 or goals.shape != starts.shape or lower.shape != starts.shape[1:]:
     raise ValueError(f"starts/goals must be (B, n) and limits (n,); got "
                      f"{starts.shape}, {goals.shape}, {lower.shape}")
+  if fns.chart is not None:
+    _check_chart(fns.chart, starts.shape[1], starts.dtype)
   keys = _problem_keys(key, num)
   budget = np.iinfo(np.int32).max if max_iters is None else max_iters
   budget = jnp.broadcast_to(jnp.asarray(budget, jnp.int32), (num,))

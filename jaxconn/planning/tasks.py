@@ -22,6 +22,7 @@ point of a Panda by well under the margin.
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 
 import jax
@@ -32,7 +33,7 @@ from flax import struct
 from jaxconn.planning import cbirrt
 
 __all__ = ["DEFAULT_MARGIN", "DEFAULT_TOL", "SceneParams", "candidate_ok",
-           "planner_config", "scene_params", "stack_params", "task_fns"]
+           "latent_fns", "planner_config", "scene_params", "stack_params", "task_fns"]
 
 DEFAULT_TOL = 1e-3      # planning tolerance on |residual|_2 (SPEC: 1e-3 or tighter)
 DEFAULT_MARGIN = 0.005  # collision margin (m) of valid()
@@ -80,6 +81,17 @@ def task_fns(task, tol: float = DEFAULT_TOL, margin: float = DEFAULT_MARGIN,
     return task.residual(q)
 
   return cbirrt.ConstrainedFns(project=project, valid=valid, residual=residual)
+
+
+@functools.lru_cache(maxsize=None)
+def latent_fns(task, chart: cbirrt.LatentChart, tol: float = DEFAULT_TOL,
+               margin: float = DEFAULT_MARGIN) -> cbirrt.ConstrainedFns:
+  """``task_fns`` with a learned chart: ``cbirrt.plan`` then runs the latent planner.
+
+  ``chart`` comes from ``jaxconn.latent.LatentModel.chart``; cached like
+  ``task_fns`` so the same chart reuses the compiled planner.
+  """
+  return dataclasses.replace(task_fns(task, tol, margin), chart=chart)
 
 
 def planner_config(tol: float = DEFAULT_TOL, **overrides) -> cbirrt.CBiRRTConfig:

@@ -63,14 +63,19 @@ def add(trees: TreePair, t: jax.Array, q: jax.Array, parent: jax.Array,
 
 
 def nearest(trees: TreePair, t: jax.Array, q: jax.Array,
-            limit: int | None = None) -> jax.Array:
+            limit: int | None = None,
+            cols: tuple[int, int] | None = None) -> jax.Array:
   """t (), q (n,) -> slot () of tree t's filled node nearest to q (2-norm).
 
   Only slots below the static ``limit`` (default: all) are searched; the
-  caller guarantees ``size[t] <= limit``. Ties go to the lowest slot.
+  caller guarantees ``size[t] <= limit``. ``cols = (lo, hi)`` (static)
+  measures the distance over coordinates ``lo:hi`` only (the latent planner's
+  nodes hold a configuration and its latent code). Ties go to the lowest slot.
   """
   limit = trees.capacity if limit is None else limit
   nodes = trees.nodes[t, :limit]
+  if cols is not None:
+    nodes, q = nodes[:, cols[0]:cols[1]], q[cols[0]:cols[1]]
   # A sum over the coordinates written out and min-then-first-index instead
   # of argmin: plain elementwise work and reductions over slots, several
   # times faster on CPUs than reducing the short minor axis / argmin's
@@ -91,13 +96,14 @@ def search_limits(capacity: int, smallest: int = 256) -> tuple[int, ...]:
 
 
 def nearest_within(trees: TreePair, t: jax.Array, q: jax.Array,
-                   limits: tuple[int, ...], which: jax.Array) -> jax.Array:
+                   limits: tuple[int, ...], which: jax.Array,
+                   cols: tuple[int, int] | None = None) -> jax.Array:
   """t (), q (n,), which () -> ``nearest`` searching only slots < limits[which].
 
   ``which`` should be the same for a whole batch (computed outside vmap): then
   ``lax.switch`` stays a branch and the search costs O(limit), not O(C).
   """
-  branches = [functools.partial(nearest, limit=limit) for limit in limits]
+  branches = [functools.partial(nearest, limit=limit, cols=cols) for limit in limits]
   return jax.lax.switch(which, branches, trees, t, q)
 
 
