@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The GPU benchmark suite in one call (device machine: Python 3.12, CUDA jax, no network).
 #
-#   bash bench/gpu_suite.sh [STAGES]   STAGES: comma list of kin,train,query,dual_data,kin_all,paper,models,plan
+#   bash bench/gpu_suite.sh [STAGES]   STAGES: comma list of kin,train,query,dual_data,kin_all,paper,models,plan,latent,allpairs
 #
 # Installs the wheels carried in .whl/ (mujoco, mujoco-mjx, umap-learn, ...; see README),
 # runs the benchmarks, and packs results/*gpu*, the logs and the models into one archive,
@@ -66,7 +66,20 @@ if [[ ",$STAGES," == *",models,"* ]]; then  # reduced models for the planning be
   done
 fi
 [[ ",$STAGES," == *",plan,"* ]] && run plan 420 \
-  python3 -m jaxconn.bench --out results/gpu --time-limit 100 ${PLAN_ARGS:-}
+  python3 -m jaxconn.bench --out results/gpu --time-limit 100 --checkpoint "/tmp/runs/{task}" \
+  ${PLAN_ARGS:-}
+# latent: the latent planner's VAE for every model of the models stage, then its benchmark
+if [[ ",$STAGES," == *",latent,"* ]]; then
+  for t in ${MODEL_TASKS:-fixed_orientation dual dual_fixed triple}; do
+    run "latent_model_$t" "${LATENT_S:-120}" python3 -m jaxconn.latent --run "/tmp/runs/$t" --no-progress
+    mkdir -p "$OUTDIR/models/$t/latent"
+    cp /tmp/runs/$t/latent/{latent.bundle,summary.json,config.json,loss.png} "$OUTDIR/models/$t/latent/" 2>/dev/null
+    pack
+  done
+  run plan_latent "${PLAN_LATENT_S:-420}" python3 -m jaxconn.bench --planner latent --out results/gpu \
+    --time-limit 100 --checkpoint "/tmp/runs/{task}" \
+    --task "$(echo ${MODEL_TASKS:-fixed_orientation dual dual_fixed triple} | tr ' ' ',')" ${PLAN_ARGS:-}
+fi
 # allpairs: every start x goal pair of 100 dual_fixed scenes (models from the models stage)
 [[ ",$STAGES," == *",allpairs,"* ]] && run allpairs "${ALLPAIRS_S:-540}" \
   python3 -m jaxconn.allpairs --task dual_fixed --scenes 100 --time-limit 10 --max-candidates 8 \
