@@ -207,8 +207,7 @@ def train_latent(task_name: str, dataset: Mapping[str, np.ndarray],
   mngr = train._checkpoint_manager(ckpt_dir)  # pylint: disable=protected-access
   state, start = train._restore(mngr, ckpt_dir, state)  # pylint: disable=protected-access
   metrics_path = workdir / "metrics.jsonl"
-  rows = [r for r in (json.loads(x) for x in metrics_path.read_text().splitlines() if x)
-          if r["epoch"] <= start] if metrics_path.exists() else []
+  rows = train._read_metrics(metrics_path, start)  # pylint: disable=protected-access
   train._write_jsonl(metrics_path, rows)  # pylint: disable=protected-access
 
   data = {"q": jnp.asarray(q), "nullspace": jnp.asarray(ns)}
