@@ -3,12 +3,13 @@
     python bench/scene_table.py DIR TASK [--planner cbirrt] [--peer ompl] [--scenes N] [--out FILE]
 
 Reads ``DIR/TASK/<planner>_<strategy>.json`` (``jaxconn.bench`` records; ``--peer`` adds the
-records of a second planner, e.g. the OMPL peer's) and prints one row per scene: the planning
+records of a second planner, e.g. the OMPL peer's; columns of any planner but the first CBiRRT
+are named after it, "OMPL Joint-Space", "Latent Joint-Space") and prints one row per scene: the planning
 time in seconds, or the status and the iterations reached, then the chosen (start, goal)
 candidate indices. **Bold** marks the only column that solved the scene. Summary rows: solved
 (with the mean and standard deviation of the time over solved queries), mean path length in
 joint space, the paths that passed the MuJoCo-C check, and whether Feature-Space >= Joint-Space
->= Random holds. ``--scenes N`` keeps the first N scenes.
+>= Random holds among the first planner's columns. ``--scenes N`` keeps the first N scenes.
 """
 from __future__ import annotations
 
@@ -44,13 +45,33 @@ def load_records(folder, task: str, planners: Sequence[str] = ("cbirrt",),
                          "re-run the benchmark that wrote it") from e
       if num_scenes is not None:
         queries = {k: v for k, v in queries.items() if int(k) < num_scenes}
-      peer = bench.PEER_PLANNERS.get(planner, planner.upper())
-      label = name if planner == planners[0] else f"{peer} {name}"
-      cols[label] = queries
+      cols[column_label(planner, name, first=planner == planners[0])] = queries
   if not cols:
     raise SystemExit(f"scene_table: no {'/'.join(planners)} records under {folder / task}; "
                      "give the folder passed to the benchmark's --out and a task it ran")
   return cols
+
+
+PLANNER_LABELS = {"cbirrt": "CBiRRT", "latent": "Latent", **bench.PEER_PLANNERS}
+
+
+def column_label(planner: str, strategy_name: str, *, first: bool) -> str:
+  """'Joint-Space' for the default planner's own columns, else 'OMPL Joint-Space', 'Latent ...'."""
+  if first and planner == "cbirrt":
+    return strategy_name
+  return f"{PLANNER_LABELS.get(planner, planner.upper())} {strategy_name}"
+
+
+def first_planner_counts(cols: dict[str, int]) -> dict[str, int]:
+  """{column label: n} -> {strategy name: n} for the first planner's columns (those sharing
+  the first column's planner prefix), the ones the ordering is judged on."""
+  names = tuple(bench.STRATEGY_NAMES.values())
+  first = next(iter(cols), "")
+  prefix = next((first[:-len(n)] for n in names if first.endswith(n)), None)
+  if prefix is None:
+    return {}
+  return {c[len(prefix):]: n for c, n in cols.items()
+          if c.startswith(prefix) and c[len(prefix):] in names}
 
 
 def ordering(solved: dict[str, int]) -> str:
@@ -98,7 +119,7 @@ def scene_table(cols: dict[str, dict[str, dict]]) -> str:
   lines += ["| solved | " + " | ".join(solved) + " |",
             "| mean path length (rad) | " + " | ".join(lengths) + " |",
             "| MuJoCo-C check passed | " + " | ".join(checks) + " |"]
-  main = {c: n for c, n in counts.items() if c in bench.STRATEGY_NAMES.values()}
+  main = first_planner_counts(counts)
   if len(main) > 1:
     lines.append(f"\nF >= J >= R: {ordering(main)}.")
   return "\n".join(lines) + "\n"

@@ -65,6 +65,21 @@ def test_first_scenes_peer_and_ordering(tmp_path):
   assert st.ordering({"Feature-Space": 3, "Joint-Space": 4, "Random": 5}) == "F < J, J < R"
 
 
+def test_latent_first_names_both_planners_and_judges_its_own_columns(tmp_path):
+  _write(tmp_path, "latent", "random", {0: _entry(True, 1.0), 1: _entry(False, status="TIMEOUT")})
+  _write(tmp_path, "latent", "joint", {0: _entry(True, 2.0), 1: _entry(True, 2.0)})
+  _write(tmp_path, "cbirrt", "random", {0: _entry(True, 1.0), 1: _entry(True, 1.0)})
+  _write(tmp_path, "cbirrt", "joint", {0: _entry(False, status="TIMEOUT"),
+                                       1: _entry(False, status="TIMEOUT")})
+  cols = st.load_records(tmp_path, "task", ("latent", "cbirrt"))
+  assert list(cols) == ["Latent Random", "Latent Joint-Space", "CBiRRT Random",
+                        "CBiRRT Joint-Space"]
+  # judged on the latent columns (J 2 >= R 1), not on CBiRRT's (J 0 < R 2)
+  assert st.scene_table(cols).endswith("F >= J >= R: holds.\n")
+  assert st.first_planner_counts({"CBiRRT Random": 1, "Random": 2}) == {"Random": 1}
+  assert st.first_planner_counts({"scene": 3}) == {}
+
+
 def test_missing_or_corrupt_records_name_the_fix(tmp_path):
   with pytest.raises(SystemExit, match="no cbirrt records.*--out"):
     st.load_records(tmp_path, "task")
