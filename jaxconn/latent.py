@@ -275,15 +275,14 @@ def _quality(model: VAE, variables, task, q: np.ndarray) -> dict[str, float]:
 
 
 def _check_resumable(previous: pathlib.Path, ckpt_dir: pathlib.Path, settings: dict):
+  from jaxconn import train  # pylint: disable=g-import-not-at-top
   free = ("epochs", "checkpoint_every", "log_every")
   if not (ckpt_dir.exists() and previous.exists()):
     return
-  old = {k: v for k, v in json.loads(previous.read_text()).items() if k not in free}
-  new = json.loads(json.dumps({k: v for k, v in settings.items() if k not in free}))
-  if old != new:
-    diff = sorted(k for k in set(old) | set(new) if old.get(k) != new.get(k))
-    from jaxconn.train import CheckpointError
-    raise CheckpointError(
+  diff = train.changed_settings(json.loads(previous.read_text()), settings,
+                                lambda k: k in free)
+  if diff:
+    raise train.CheckpointError(
         f"{ckpt_dir} was written with different latent settings (differs in {diff}; see "
         f"{previous}); delete {ckpt_dir.parent} or use another run to start afresh")
 

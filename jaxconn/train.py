@@ -238,11 +238,9 @@ def _restore(mngr: ocp.CheckpointManager, ckpt_dir: pathlib.Path,
 _RESUME_FREE = ("epochs", "log_every", "checkpoint_every", "resume")
 
 
-def _check_resumable(workdir: pathlib.Path, ckpt_dir: pathlib.Path, config):
-  """Refuses to resume checkpoints written under a different config."""
-  previous = workdir / "config.json"
-  if not (ckpt_dir.exists() and previous.exists()):
-    return
+def changed_settings(old: dict, new: dict, free=lambda key: False) -> list[str]:
+  """Dotted keys ('train.lr') whose values differ between two nested settings
+  dicts (JSON-like; a key in only one of them differs), skipping ``free(key)``."""
   def flat(c: dict, prefix: str = "") -> dict:
     out = {}
     for k, v in c.items():
@@ -250,12 +248,22 @@ def _check_resumable(workdir: pathlib.Path, ckpt_dir: pathlib.Path, config):
         out.update(flat(v, f"{prefix}{k}."))
       else:
         out[f"{prefix}{k}"] = v
-    return {k: v for k, v in out.items() if not k.startswith("eval.") and
-            k.removeprefix("train.") not in _RESUME_FREE}
-  old = flat(json.loads(previous.read_text()))
-  new = flat(json.loads(config.to_json_best_effort()))
-  if old != new:
-    diff = sorted(k for k in set(old) | set(new) if old.get(k) != new.get(k))
+    return out
+  old, new = flat(old), flat(json.loads(json.dumps(new)))
+  missing = object()
+  return sorted(k for k in set(old) | set(new)
+                if not free(k) and old.get(k, missing) != new.get(k, missing))
+
+
+def _check_resumable(workdir: pathlib.Path, ckpt_dir: pathlib.Path, config):
+  """Refuses to resume checkpoints written under a different config."""
+  previous = workdir / "config.json"
+  if not (ckpt_dir.exists() and previous.exists()):
+    return
+  diff = changed_settings(
+      json.loads(previous.read_text()), json.loads(config.to_json_best_effort()),
+      lambda k: k.startswith("eval.") or k.removeprefix("train.") in _RESUME_FREE)
+  if diff:
     raise CheckpointError(
         f"{ckpt_dir} was written with a different config (differs in "
         f"{diff}; see {previous}). Only train.{list(_RESUME_FREE)} and eval "

@@ -131,6 +131,17 @@ def test_resume_with_other_config_is_refused(tmp_path):
     _run(tmp_path, _config(lr=1e-2))
 
 
+def test_changed_settings_by_hand():
+  old = {"train": {"lr": 1e-3, "epochs": 5}, "data": {"n": 10, "tag": None}, "seed": 0}
+  assert train.changed_settings(old, old) == []
+  new = {"train": {"lr": 1e-2, "epochs": 9}, "data": {"n": 10}, "seed": 0, "extra": (1, 2)}
+  # a None present in one dict only still differs; tuples compare as their JSON lists
+  assert train.changed_settings(old, new) == ["data.tag", "extra", "train.epochs", "train.lr"]
+  assert train.changed_settings(old, new, lambda k: k.startswith("train.")) == [
+      "data.tag", "extra"]
+  assert train.changed_settings({"extra": [1, 2]}, {"extra": (1, 2)}) == []
+
+
 def test_nan_is_caught(tmp_path):
   bad = dict(DATASET, q=DATASET["q"].copy())
   bad["q"][5] = np.nan
