@@ -85,6 +85,7 @@ from jaxconn import _io
 from jaxconn._io import atomic_write
 
 __all__ = ["PAPER_CBIRRT", "PAPER_LATENT", "PANDA_TASKS", "PEER_PLANNERS", "STRATEGIES", "TOCABI_TASKS",
+           "mcnemar_exact", "paired_counts",
            "add_query_args", "main", "prepare_queries", "run_task", "select_pairs",
            "write_tables"]
 
@@ -616,6 +617,52 @@ def _stats(rec: dict, num_scenes: int | None = None) -> dict:
           "checked": len(checked), "check_ok": sum(c["ok"] for c in checked)}
 
 
+def mcnemar_exact(only_a: int, only_b: int) -> float:
+  """Exact two-sided McNemar p-value of paired successes: under "both strategies
+  are equally good" each discordant scene is a fair coin, so p = P(a split at
+  least as uneven as min(only_a, only_b) of n = only_a + only_b), capped at 1."""
+  n, k = int(only_a) + int(only_b), min(int(only_a), int(only_b))
+  if n == 0:
+    return 1.0
+  return min(1.0, 2.0 * sum(math.comb(n, i) for i in range(k + 1)) / 2.0 ** n)
+
+
+def paired_counts(a: dict, b: dict) -> dict:
+  """Two records' ``queries`` -> counts over the scenes both ran: {"scenes", "both",
+  "only_a", "only_b", "neither", "p"} (``p``: ``mcnemar_exact``)."""
+  common = set(a) & set(b)
+  sa = {k for k in common if a[k]["success"]}
+  sb = {k for k in common if b[k]["success"]}
+  counts = {"scenes": len(common), "both": len(sa & sb), "only_a": len(sa - sb),
+            "only_b": len(sb - sa), "neither": len(common - sa - sb)}
+  return {**counts, "p": mcnemar_exact(counts["only_a"], counts["only_b"])}
+
+
+def _ordering_lines(present: Sequence[str], recs: dict) -> list[str]:
+  """The paired check of Feature-Space >= Joint-Space >= Random per task (Markdown)."""
+  rows = []
+  for t in present:
+    for hi, lo in (("feature", "joint"), ("joint", "random")):
+      if hi not in recs.get(t, {}) or lo not in recs[t]:
+        continue
+      c = paired_counts(recs[t][hi]["queries"], recs[t][lo]["queries"])
+      a, b = STRATEGY_NAMES[hi], STRATEGY_NAMES[lo]
+      if c["only_a"] >= c["only_b"]:
+        verdict = "holds"
+      else:
+        verdict = (f"{a} < {b} by {c['only_b'] - c['only_a']}; "
+                   + ("significant at 5 %" if c["p"] < 0.05 else "within chance (p >= 0.05)"))
+      rows.append(f"| {TASK_NAMES[t]} | {a} vs {b} | {c['scenes']} | {c['only_a']} | "
+                  f"{c['only_b']} | {c['both']} | {c['neither']} | {c['p']:.3g} | {verdict} |")
+  if not rows:
+    return []
+  return ["", "Ordering, paired by scene (the scenes both strategies ran): scenes only the first "
+          "or only the second strategy solved, and the exact two-sided McNemar p-value of that "
+          "split (the chance of one at least as uneven if both strategies were equally good).",
+          "", "| Task | Comparison | Scenes | Only first | Only second | Both | Neither | "
+          "McNemar p | First >= second |", "|---|---|---|---|---|---|---|---|---|", *rows]
+
+
 def _read_records(out: pathlib.Path, planner: str) -> dict[str, dict[str, dict]]:
   recs: dict[str, dict[str, dict]] = {}
   for path in sorted(out.glob(f"*/{planner}_*.json")):
@@ -686,6 +733,7 @@ def write_tables(out: str | os.PathLike = "results", planner: str = "cbirrt") ->
                          f"(n {pst['n']}, check {pst['check_ok']}/{pst['checked']}) | ")
         lines.append(f"| {TASK_NAMES[t]} | {STRATEGY_NAMES[s]} | {ours}{peer_cells}"
                      f"{_fmt(pm, ps)} | {pr} |")
+    lines += _ordering_lines(present, recs)
     path = out / name
     atomic_write(path, lambda f: f.write("\n".join(lines) + "\n"))
     written.append(path)

@@ -392,3 +392,41 @@ def test_git_commit_marks_uncommitted_code(tmp_path):
   assert bench.git_commit(tmp_path) == head
   (tmp_path / "jaxconn" / "m.py").write_text("x = 2\n")
   assert bench.git_commit(tmp_path) == head + "+dirty"
+
+
+def test_mcnemar_exact_by_hand_and_against_scipy():
+  from scipy import stats
+  assert bench.mcnemar_exact(0, 0) == 1.0
+  assert bench.mcnemar_exact(1, 2) == 1.0           # 2 * (1 + 3) / 8, capped
+  assert bench.mcnemar_exact(0, 6) == 2 / 64
+  assert bench.mcnemar_exact(9, 1) == 2 * 11 / 1024
+  for a, b in [(3, 11), (7, 2), (20, 35), (0, 1)]:
+    assert bench.mcnemar_exact(a, b) == pytest.approx(
+        stats.binomtest(min(a, b), a + b, 0.5).pvalue, rel=1e-12)
+
+
+def _fake_record(task, strategy, solved, scenes):
+  queries = {str(i): {"scene": i, "success": i in solved, "status": "SOLVED" if i in solved
+                      else "TIMEOUT", "time_s": 1.0 if i in solved else None,
+                      "path_length": 2.0 if i in solved else None, "check": None}
+             for i in scenes}
+  return {"format": bench.FORMAT, "version": bench.VERSION, "task": task, "planner": "cbirrt",
+          "strategy": strategy, "queries": queries, "environment": {"command": "fake"},
+          "settings": {"time_limit": 100.0, "tol": 1e-3, "margin": 5e-3,
+                       "planner_config": {"step": 0.1}}}
+
+
+def test_tables_pair_the_ordering_by_scene(tmp_path):
+  solved = {"feature": {0, 1, 2, 4}, "joint": {0, 1, 3, 5, 6}, "random": {0}}
+  for s, ok in solved.items():
+    bench._write_json(bench.record_path(tmp_path, "triple", "cbirrt", s),
+                      _fake_record("triple", s, ok, range(8 if s != "random" else 4)))
+  c = bench.paired_counts(*(json.loads(bench.record_path(tmp_path, "triple", "cbirrt", s)
+                                       .read_text())["queries"] for s in ("feature", "joint")))
+  assert c == {"scenes": 8, "both": 2, "only_a": 2, "only_b": 3, "neither": 1, "p": 1.0}
+  bench.write_tables(tmp_path)
+  text = (tmp_path / "table1.md").read_text()
+  assert ("| Triple Manipulation | Feature-Space vs Joint-Space | 8 | 2 | 3 | 2 | 1 | 1 | "
+          "Feature-Space < Joint-Space by 1; within chance (p >= 0.05) |") in text
+  # Random ran scenes 0-3 only: paired over those (J solved 0, 1, 3; R solved 0)
+  assert "| Triple Manipulation | Joint-Space vs Random | 4 | 2 | 0 | 1 | 1 | 0.5 | holds |" in text
