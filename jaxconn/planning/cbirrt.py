@@ -332,76 +332,63 @@ class _Step(NamedTuple):
   moved: jax.Array    # () ok and the new point differs from q.
 
 
-def _propose(fns: ConstrainedFns, cfg: CBiRRTConfig, q: jax.Array,
+def _propose(fns: ConstrainedFns, cfg: CBiRRTConfig, x: jax.Array,
              target: jax.Array, target_on: jax.Array, params: Any,
-             lower: jax.Array, upper: jax.Array) -> tuple[_Step, jax.Array]:
-  """q (n,), target (n,), target_on () -> (step toward target, edge segments ()).
+             lower: jax.Array, upper: jax.Array, latent: jax.Array | None = None
+             ) -> tuple[_Step, jax.Array]:
+  """x (W,), target (W,), target_on () -> (step toward target, edge segments ()).
 
   Everything but the edge check (``_with_edge``): a step of at most ``step``,
-  projected (or landing on an on-manifold target), making progress, not longer
-  than ``lam * step``, at a valid point.
+  projected (or landing on an on-manifold target within one step), making
+  progress, not longer than ``lam * step``, at a valid point. ``reached``: at
+  the target in the space the step steers in.
+
+  Nodes are q (W = n) or, with ``fns.chart`` (the latent planner), [q, z]
+  (W = n + d). There ``latent`` () picks the steering space: z moves by at
+  most ``chart.step`` toward the target's code and is decoded; otherwise q
+  moves as in CBiRRT and the new code is ``encode(q_new)``. Progress is judged
+  in the steering space; the length and point checks are CBiRRT's, in q.
+  ``latent=None``: plain configurations x = q whatever ``fns.chart`` (the
+  post-processing steers paths whose codes are gone).
   """
-  diff = target - q
-  dist = jnp.linalg.norm(diff)
-  there = dist <= cfg.reach_eps
-  within = dist <= cfg.step
-  q_step = jnp.where(within, target,
-                     q + diff * (cfg.step / jnp.maximum(dist, cfg.reach_eps)))
-  q_proj, ok_proj = fns.project(q_step, params)
-  land = within & target_on  # the target is on the manifold: step onto it
-  q_new = jnp.where(land, target, q_proj)
-  length = jnp.linalg.norm(q_new - q)
-  ok = (land | jnp.asarray(ok_proj, bool))
-  ok &= jnp.linalg.norm(target - q_new) < dist  # progress
-  ok &= length <= cfg.lam * cfg.step
-  ok &= _point_ok(fns, cfg, q_new, params, lower, upper, _STRICT)
-  q_new = jnp.where(there, q, q_new)
-  ok |= there
-  close = jnp.linalg.norm(target - q_new) <= cfg.reach_eps
-  segments = jnp.where(ok & ~there, jnp.ceil(length / _spacing(cfg)), 1)
-  return _Step(q=q_new, ok=ok, reached=ok & close, moved=ok & ~there), segments
-
-
-def _propose_chart(fns: ConstrainedFns, cfg: CBiRRTConfig, x: jax.Array,
-                   target: jax.Array, target_on: jax.Array, latent: jax.Array,
-                   params: Any, lower: jax.Array, upper: jax.Array
-                   ) -> tuple[_Step, jax.Array]:
-  """``_propose`` for the latent planner: nodes x = [q, z] (n + d,).
-
-  ``latent``: the step moves z by at most ``chart.step`` toward the target's
-  code and decodes it; otherwise q moves by at most ``cfg.step`` (CBiRRT's
-  step; the new code is ``encode(q_new)``). Either way the point is projected
-  (or lands exactly on an on-manifold target within one step), must make
-  progress in the space it steers in, and passes CBiRRT's joint-space length
-  and point checks. ``reached`` means at the target in the steering space;
-  with an on-manifold target (CONNECT's node) that is landing on it exactly.
-  """
+  if latent is None:
+    fns = dataclasses.replace(fns, chart=None)
   chart = fns.chart
-  q, z, tq, tz = _q(fns, x), _z(fns, x), _q(fns, target), _z(fns, target)
-  dq, dz = tq - q, tz - z
-  dist = jnp.where(latent, jnp.linalg.norm(dz), jnp.linalg.norm(dq))
-  step_len = jnp.where(latent, chart.step, cfg.step)
+  q, tq = _q(fns, x), _q(fns, target)
+  dq = tq - q
+  if chart is None:
+    dist, step_len = jnp.linalg.norm(dq), cfg.step
+  else:
+    z, tz = _z(fns, x), _z(fns, target)
+    dz = tz - z
+    dist = jnp.where(latent, jnp.linalg.norm(dz), jnp.linalg.norm(dq))
+    step_len = jnp.where(latent, chart.step, cfg.step)
   there = dist <= cfg.reach_eps
   within = dist <= step_len
   frac = step_len / jnp.maximum(dist, cfg.reach_eps)
-  z_step = jnp.where(within, tz, z + dz * frac)
-  q_raw = jnp.where(latent, chart.decode(z_step).astype(q.dtype),
-                    jnp.where(within, tq, q + dq * frac))
+  q_raw = jnp.where(within, tq, q + dq * frac)
+  if chart is not None:
+    z_step = jnp.where(within, tz, z + dz * frac)
+    q_raw = jnp.where(latent, chart.decode(z_step).astype(q.dtype), q_raw)
   q_proj, ok_proj = fns.project(q_raw, params)
-  land = within & target_on
+  land = within & target_on  # the target is on the manifold: step onto it
   q_new = jnp.where(land, tq, q_proj)
-  z_new = jnp.where(land, tz, jnp.where(latent, z_step,
-                                         chart.encode(q_new).astype(z.dtype)))
+  if chart is None:
+    x_new, gap = q_new, lambda y: jnp.linalg.norm(tq - y)
+  else:
+    z_new = jnp.where(land, tz, jnp.where(latent, z_step,
+                                           chart.encode(q_new).astype(z.dtype)))
+    x_new = jnp.concatenate([q_new, z_new])
+    gap = lambda y: jnp.where(latent, jnp.linalg.norm(tz - _z(fns, y)),
+                              jnp.linalg.norm(tq - _q(fns, y)))
   length = jnp.linalg.norm(q_new - q)
   ok = land | jnp.asarray(ok_proj, bool)
-  ok &= jnp.where(latent, jnp.linalg.norm(tz - z_new),
-                  jnp.linalg.norm(tq - q_new)) < dist  # progress
+  ok &= gap(x_new) < dist  # progress
   ok &= length <= cfg.lam * cfg.step
   ok &= _point_ok(fns, cfg, q_new, params, lower, upper, _STRICT)
-  x_new = jnp.where(there, x, jnp.concatenate([q_new, z_new]))
+  x_new = jnp.where(there, x, x_new)
   ok |= there
-  close = jnp.where(latent, jnp.linalg.norm(tz - _z(fns, x_new)),
-                    jnp.linalg.norm(tq - _q(fns, x_new))) <= cfg.reach_eps
+  close = gap(x_new) <= cfg.reach_eps
   segments = jnp.where(ok & ~there, jnp.ceil(length / _spacing(cfg)), 1)
   return _Step(q=x_new, ok=ok, reached=ok & close, moved=ok & ~there), segments
 
@@ -533,11 +520,8 @@ def _propose_tick(fns: ConstrainedFns, cfg: CBiRRTConfig, s: PlanState,
                   ) -> tuple[_Step, jax.Array]:
   """Tick phase 2: the current extension's next step, before its edge check."""
   x = s.trees.nodes[s.grow, s.cur]
-  if fns.chart is None:
-    step, segments = _propose(fns, cfg, x, s.target, s.target_on, params, lower, upper)
-  else:
-    step, segments = _propose_chart(fns, cfg, x, s.target, s.target_on, s.latent,
-                                    params, lower, upper)
+  step, segments = _propose(fns, cfg, x, s.target, s.target_on, params, lower, upper,
+                            latent=s.latent)
   return step, jnp.where(s.status == Status.TIMEOUT, segments, 1)
 
 
