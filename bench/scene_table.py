@@ -14,6 +14,7 @@ joint space, the paths that passed the MuJoCo-C check, and whether Feature-Space
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import math
 import pathlib
@@ -28,11 +29,20 @@ from jaxconn import bench  # noqa: E402  (numpy only; no jax at import)
 from jaxconn._io import atomic_write  # noqa: E402
 
 
+@dataclasses.dataclass(frozen=True)
+class Columns:
+  """The table's columns: ``queries`` = {column label: {scene (str): query entry}} in column
+  order; ``main`` = {strategy name: column label} of the first planner's columns, the ones
+  the ordering F >= J >= R is judged on."""
+  queries: dict[str, dict]
+  main: dict[str, str]
+
+
 def load_records(folder, task: str, planners: Sequence[str] = ("cbirrt",),
-                 num_scenes: int | None = None) -> dict[str, dict[str, dict]]:
-  """-> {column name: {scene (str): query entry}} for every record found, in strategy order."""
+                 num_scenes: int | None = None) -> Columns:
+  """The records found for ``planners`` (first planner first), in strategy order."""
   folder = pathlib.Path(folder)
-  cols = {}
+  cols, main = {}, {}
   for planner in planners:
     for s, name in bench.STRATEGY_NAMES.items():
       path = bench.record_path(folder, task, planner, s)
@@ -45,33 +55,21 @@ def load_records(folder, task: str, planners: Sequence[str] = ("cbirrt",),
                          "re-run the benchmark that wrote it") from e
       if num_scenes is not None:
         queries = {k: v for k, v in queries.items() if int(k) < num_scenes}
-      cols[column_label(planner, name, first=planner == planners[0])] = queries
+      label = column_label(planner, name, first=planner == planners[0])
+      cols[label] = queries
+      if planner == planners[0]:
+        main[name] = label
   if not cols:
     raise SystemExit(f"scene_table: no {'/'.join(planners)} records under {folder / task}; "
                      "give the folder passed to the benchmark's --out and a task it ran")
-  return cols
-
-
-PLANNER_LABELS = {"cbirrt": "CBiRRT", "latent": "Latent", **bench.PEER_PLANNERS}
+  return Columns(cols, main)
 
 
 def column_label(planner: str, strategy_name: str, *, first: bool) -> str:
   """'Joint-Space' for the default planner's own columns, else 'OMPL Joint-Space', 'Latent ...'."""
   if first and planner == "cbirrt":
     return strategy_name
-  return f"{PLANNER_LABELS.get(planner, planner.upper())} {strategy_name}"
-
-
-def first_planner_counts(cols: dict[str, int]) -> dict[str, int]:
-  """{column label: n} -> {strategy name: n} for the first planner's columns (those sharing
-  the first column's planner prefix), the ones the ordering is judged on."""
-  names = tuple(bench.STRATEGY_NAMES.values())
-  first = next(iter(cols), "")
-  prefix = next((first[:-len(n)] for n in names if first.endswith(n)), None)
-  if prefix is None:
-    return {}
-  return {c[len(prefix):]: n for c, n in cols.items()
-          if c.startswith(prefix) and c[len(prefix):] in names}
+  return f"{bench.PLANNER_NAMES.get(planner, planner.upper())} {strategy_name}"
 
 
 def ordering(solved: dict[str, int]) -> str:
@@ -84,8 +82,9 @@ def ordering(solved: dict[str, int]) -> str:
   return "holds" if not breaches else ", ".join(breaches)
 
 
-def scene_table(cols: dict[str, dict[str, dict]]) -> str:
+def scene_table(columns: Columns) -> str:
   """The Markdown table of ``load_records``' columns."""
+  cols = columns.queries
   scenes = sorted({int(k) for q in cols.values() for k in q})
   lines = ["| scene | " + " | ".join(cols) + " |", "|---|" + "---|" * len(cols)]
   for i in scenes:
@@ -119,7 +118,7 @@ def scene_table(cols: dict[str, dict[str, dict]]) -> str:
   lines += ["| solved | " + " | ".join(solved) + " |",
             "| mean path length (rad) | " + " | ".join(lengths) + " |",
             "| MuJoCo-C check passed | " + " | ".join(checks) + " |"]
-  main = first_planner_counts(counts)
+  main = {name: counts[label] for name, label in columns.main.items()}
   if len(main) > 1:
     lines.append(f"\nF >= J >= R: {ordering(main)}.")
   return "\n".join(lines) + "\n"

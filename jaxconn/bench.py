@@ -84,7 +84,8 @@ import numpy as np
 from jaxconn import _io
 from jaxconn._io import atomic_write
 
-__all__ = ["PAPER_CBIRRT", "PAPER_LATENT", "PANDA_TASKS", "PEER_PLANNERS", "STRATEGIES", "TOCABI_TASKS",
+__all__ = ["PAPER_CBIRRT", "PAPER_LATENT", "PANDA_TASKS", "PEER_PLANNERS", "PLANNER_NAMES",
+           "STRATEGIES", "TOCABI_TASKS",
            "mcnemar_exact", "paired_counts",
            "add_query_args", "main", "prepare_queries", "run_task", "select_pairs",
            "write_tables"]
@@ -95,6 +96,8 @@ PLANNERS = ("cbirrt", "latent")
 # Peer planners run outside this module (bench/peers/); their records, when
 # present in the out dir, get columns beside ours in the tables.
 PEER_PLANNERS = {"ompl": "OMPL"}
+# Short display names of every planner (table columns, figure legends).
+PLANNER_NAMES = {"cbirrt": "CBiRRT", "latent": "Latent", **PEER_PLANNERS}
 PANDA_TASKS = ("fixed_orientation", "dual", "dual_fixed", "triple")
 TOCABI_TASKS = ("tocabi_dual", "tocabi_dual_fixed")
 ALL_TASKS = PANDA_TASKS + TOCABI_TASKS
@@ -820,7 +823,8 @@ def _bar_chart(out: pathlib.Path, recs, peers: dict | None = None,
 
 
 def planner_title(planner: str) -> str:
-  return {"cbirrt": "CBiRRT", "latent": "latent planner"}.get(planner, planner)
+  """The planner as a table title or figure caption names it."""
+  return "latent planner" if planner == "latent" else PLANNER_NAMES.get(planner, planner)
 
 
 # ------------------------------------------------------------------- CLI ---

@@ -57,8 +57,9 @@ def test_first_scenes_peer_and_ordering(tmp_path):
                                        2: _entry(True, 2.0)})
   _write(tmp_path, "ompl", "joint", {0: _entry(False, status="TIMEOUT")})
   cols = st.load_records(tmp_path, "task", ("cbirrt", "ompl"), num_scenes=2)
-  assert list(cols) == ["Random", "Joint-Space", "OMPL Joint-Space"]
-  assert set(cols["Joint-Space"]) == {"0", "1"}
+  assert list(cols.queries) == ["Random", "Joint-Space", "OMPL Joint-Space"]
+  assert cols.main == {"Random": "Random", "Joint-Space": "Joint-Space"}
+  assert set(cols.queries["Joint-Space"]) == {"0", "1"}
   text = st.scene_table(cols)
   assert "| 1 | 1.00 (0, 1) | 2.00 (0, 1) | - |" in text
   assert text.endswith("F >= J >= R: J < R.\n")  # 1 < 2 in the first two scenes
@@ -72,12 +73,14 @@ def test_latent_first_names_both_planners_and_judges_its_own_columns(tmp_path):
   _write(tmp_path, "cbirrt", "joint", {0: _entry(False, status="TIMEOUT"),
                                        1: _entry(False, status="TIMEOUT")})
   cols = st.load_records(tmp_path, "task", ("latent", "cbirrt"))
-  assert list(cols) == ["Latent Random", "Latent Joint-Space", "CBiRRT Random",
-                        "CBiRRT Joint-Space"]
+  assert list(cols.queries) == ["Latent Random", "Latent Joint-Space", "CBiRRT Random",
+                                "CBiRRT Joint-Space"]
+  assert cols.main == {"Random": "Latent Random", "Joint-Space": "Latent Joint-Space"}
   # judged on the latent columns (J 2 >= R 1), not on CBiRRT's (J 0 < R 2)
   assert st.scene_table(cols).endswith("F >= J >= R: holds.\n")
-  assert st.first_planner_counts({"CBiRRT Random": 1, "Random": 2}) == {"Random": 1}
-  assert st.first_planner_counts({"scene": 3}) == {}
+  # a peer planner alone (no first-planner columns of its strategy) is not judged
+  only_peer = st.Columns({"OMPL Random": cols.queries["CBiRRT Random"]}, {})
+  assert "F >= J >= R" not in st.scene_table(only_peer)
 
 
 def test_missing_or_corrupt_records_name_the_fix(tmp_path):
