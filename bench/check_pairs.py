@@ -1,0 +1,117 @@
+"""Re-select a benchmark record's start/goal pairs and compare them with the record's.
+
+    python bench/check_pairs.py DIR TASK [--planner cbirrt] [--strategy feature,joint,random]
+                                [--checkpoint RUN]
+
+The records of ``python -m jaxconn.bench`` keep the pair each query planned, not the model
+bundle that picked it (bundles are tens of MB and stay in ``runs/``). When a bundle is gone
+and the model is rebuilt from its recorded command, this script tells whether the rebuilt
+model is the one the record ran with, as far as the benchmark can see: it re-runs the
+benchmark's own candidate filter and pair selection (``jaxconn.bench.prepare_queries``) for
+every scene in the record and counts the scenes whose pair differs. Random and Joint-Space
+need no model and must always match (a mismatch there means the scenes, the candidate filter
+or the seed changed). Exit status 0 when every pair matches, 1 otherwise.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import pathlib
+import sys
+import tempfile
+from collections.abc import Sequence
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+if str(ROOT) not in sys.path:
+  sys.path.insert(0, str(ROOT))
+# pylint: disable=wrong-import-position
+from jaxconn import bench  # noqa: E402
+
+
+def check_pairs(folder, task_name: str, *, planner: str = "cbirrt",
+                strategies: Sequence[str] = bench.STRATEGIES,
+                checkpoint: str | None = None, scenes=None, log=print) -> dict[str, dict]:
+  """-> {strategy: {"n": scenes compared, "same": n, "differ": {scene: (recorded, now)}}}
+  for every strategy of ``strategies`` with a record under ``folder``."""
+  from jaxconn import tasks
+  from jaxconn.planning import tasks as ptasks
+  folder = pathlib.Path(folder)
+  recs = {}
+  for s in strategies:
+    path = bench.record_path(folder, task_name, planner, s)
+    if path.exists():
+      try:
+        recs[s] = json.loads(path.read_text())
+        recs[s]["queries"]  # pylint: disable=pointless-statement
+      except (json.JSONDecodeError, KeyError) as e:
+        raise SystemExit(f"check_pairs: {path} is not a benchmark record ({e})") from e
+  if not recs:
+    raise SystemExit(f"check_pairs: no {planner} records of {', '.join(strategies)} under "
+                     f"{folder / task_name}; give the benchmark's --out folder and a task it ran")
+  if "feature" in recs and checkpoint is None:
+    checkpoint = recs["feature"].get("checkpoint")
+    if not checkpoint:
+      raise SystemExit("check_pairs: the feature record names no checkpoint; pass --checkpoint RUN")
+  if "feature" in recs:
+    from jaxconn import query
+    path = pathlib.Path(checkpoint.format(task=task_name))
+    bundle = path if path.suffix == ".bundle" else path / query.BUNDLE_NAME
+    if not bundle.is_file():  # prepare_queries would train one: not what a check should do
+      raise SystemExit(f"check_pairs: no model bundle at {bundle}; rebuild it with the command "
+                       "the record's README gives, or pass --checkpoint RUN")
+  task = tasks.get_task(task_name)
+  if scenes is None:
+    scenes = bench.load_scenes(task_name)
+  seeds = {r["settings"]["seed"] for r in recs.values()}
+  ids = {r["settings"].get("scenes") for r in recs.values()}
+  if ids != {bench.scenes_id(scenes)}:
+    raise SystemExit(f"check_pairs: the records ran on scenes {sorted(map(str, ids))}, the "
+                     f"packaged scenes are {bench.scenes_id(scenes)}; nothing to compare")
+  todo = [bench.Query(int(k), s) for s, r in recs.items() for k, e in r["queries"].items()
+          if e.get("start_index") is not None and e.get("start_index", -1) >= 0]
+  with tempfile.TemporaryDirectory() as tmp:
+    for seed in seeds:  # one seed in practice: the benchmark's --seed
+      part = [q for q in todo if recs[q.strategy]["settings"]["seed"] == seed]
+      bench.prepare_queries(task, scenes, part, {}, pathlib.Path(tmp), ptasks.task_fns(task),
+                            seed=seed, checkpoint=checkpoint or "", train_arg=None, log=log)
+  result = {s: {"n": 0, "same": 0, "differ": {}} for s in recs}
+  for q in todo:
+    e = recs[q.strategy]["queries"][str(q.scene)]
+    was, now = (e["start_index"], e["goal_index"]), (q.start_index, q.goal_index)
+    r = result[q.strategy]
+    r["n"] += 1
+    if was == now:
+      r["same"] += 1
+    else:
+      r["differ"][q.scene] = (was, now)
+  return result
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+  p = argparse.ArgumentParser(prog="python bench/check_pairs.py",
+                              description=__doc__.split("\n\n")[0])
+  p.add_argument("folder", help="the benchmark's --out folder")
+  p.add_argument("task")
+  p.add_argument("--planner", default="cbirrt")
+  p.add_argument("--strategy", default=",".join(bench.STRATEGIES),
+                 help="comma list (default: all three)")
+  p.add_argument("--checkpoint", default=None,
+                 help="the feature model (run dir or bundle); default: the record's")
+  args = p.parse_args(argv)
+  strategies = [s for s in args.strategy.split(",") if s]
+  bad = [s for s in strategies if s not in bench.STRATEGIES]
+  if bad:
+    p.error(f"unknown strategy {bad}; use {','.join(bench.STRATEGIES)}")
+  result = check_pairs(args.folder, args.task, planner=args.planner, strategies=strategies,
+                       checkpoint=args.checkpoint)
+  for s, r in result.items():
+    line = f"{args.task} {args.planner} {s}: {r['same']}/{r['n']} scenes pick the recorded pair"
+    if r["differ"]:
+      line += "; differ: " + ", ".join(f"scene {k} {a} -> {b}" for k, (a, b) in
+                                        sorted(r["differ"].items()))
+    print(line)
+  return 0 if all(not r["differ"] for r in result.values()) else 1
+
+
+if __name__ == "__main__":
+  sys.exit(main())
