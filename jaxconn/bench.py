@@ -411,6 +411,8 @@ def prepare_queries(task, scenes, todo: Sequence[Query], records: dict[str, dict
   model, bundle = None, None
   if any(q.strategy == "feature" for q in todo):
     model, bundle = ensure_model(task.name, checkpoint, train_arg, log=log)
+    if "feature" in records:
+      _check_model(records["feature"], model, bundle, out, task.name, log)
   for s in dict.fromkeys(q.strategy for q in todo):  # only what is left: no model otherwise
     rows = [r for r, i in enumerate(pending) if have[r]]
     if not rows:
@@ -423,8 +425,29 @@ def prepare_queries(task, scenes, todo: Sequence[Query], records: dict[str, dict
         q.start_index, q.goal_index = pick[q.scene]
   if "feature" in records and bundle is not None:
     records["feature"]["checkpoint"] = bundle
+    records["feature"]["model_sha256"] = model.header["payload_sha256"]
   return Prepared(pending, xml, {i: r for r, i in enumerate(pending)}, batch_params,
                   sq, gq, smask, gmask)
+
+
+def _check_model(rec: dict, model, bundle: str, out: pathlib.Path, task_name: str, log):
+  """A Feature-Space record resumes only with the model its queries ran with.
+
+  Records keep the model's payload hash (``model_sha256``), not the bundle; one from before
+  that field is resumed with a note (``bench/check_pairs.py`` compares the picks)."""
+  sha, done = model.header["payload_sha256"], len(rec["queries"])
+  was = rec.get("model_sha256")
+  if not done or was == sha:
+    return
+  path = record_path(out, task_name, rec.get("planner", "cbirrt"), "feature")
+  if was is None:
+    log(f"[bench] {path} predates model fingerprints: its {done} queries are taken to come "
+        f"from {bundle} (model {sha[:8]}); `python bench/check_pairs.py {out} {task_name} "
+        f"--strategy feature --checkpoint {bundle}` re-selects their pairs to check")
+    return
+  raise BenchError(f"{path}: its {done} queries ran with feature model {was[:8]}, but "
+                   f"{bundle} is model {sha[:8]}; give --checkpoint the model the record ran "
+                   "with, or move the record away to start it over with this one")
 
 
 def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
@@ -765,6 +788,8 @@ def _settings_line(task: str, task_recs: dict, planner: str) -> str:
     la = st["latent"]
     step += (f"; latent planner: d {la['latent_dim']}, latent step {la['step']:g}, "
              f"joint-space jumps {la['jump_prob']:g}, model {la['bundle_sha256'][:8]}")
+  if fm := task_recs.get("feature", {}).get("model_sha256"):
+    step += f"; feature model {fm[:8]}"
   commands = " + ".join(f"`{c}`" for c in dict.fromkeys(
       r.get("environment", {}).get("command") for r in task_recs.values()))
   versions = "".join(f", {k} {env[k]}" for k in ("ompl",) if k in env)

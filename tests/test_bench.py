@@ -324,6 +324,38 @@ def test_resuming_other_strategies_needs_no_model(tmp_path, fo_scenes, bundle_di
   assert sorted(rec["queries"]) == ["0", "1"]
 
 
+def test_feature_records_resume_only_with_their_model(tmp_path, fo_scenes, bundle_dir):
+  """The record keeps the model's payload hash; another model is refused, an old record
+  (no hash yet) resumes with a note naming bench/check_pairs.py and gets the hash."""
+  from jaxconn import query
+  name, calls, notes = "fixed_orientation", [], []
+
+  def fake_plan(fns, cfg, starts, goals, params, lower, upper, keys, **kw):
+    calls.append(len(starts))
+    return fake_result(starts, goals, np.ones(len(starts), bool), fail=0)
+
+  kw = dict(time_limit=1.0, out=tmp_path, scenes=fo_scenes, check=0, progress=False,
+            plan_fn=fake_plan, strategies=("feature",), checkpoint=str(bundle_dir),
+            log=notes.append)
+  bench.run_task(name, num_scenes=1, **kw)
+  path = bench.record_path(tmp_path, name, "cbirrt", "feature")
+  rec = json.loads(path.read_text())
+  sha = query.FeatureModel.load(bundle_dir).header["payload_sha256"]
+  assert rec["model_sha256"] == sha
+  rec["model_sha256"] = "0" * 64
+  path.write_text(json.dumps(rec))
+  with pytest.raises(bench.BenchError, match=f"1 queries ran with feature model 00000000.*"
+                                             f"model {sha[:8]}.*--checkpoint"):
+    bench.run_task(name, num_scenes=2, **kw)
+  del rec["model_sha256"]
+  path.write_text(json.dumps(rec))
+  bench.run_task(name, num_scenes=2, **kw)
+  assert any("predates model fingerprints" in n and "check_pairs.py" in n for n in notes)
+  rec = json.loads(path.read_text())
+  assert rec["model_sha256"] == sha and sorted(rec["queries"]) == ["0", "1"]
+  assert calls == [1, 1]
+
+
 def test_raising_the_tree_ceiling_replans_only_full_queries(tmp_path, fo_scenes):
   """Resume with a higher capacity ceiling: FULL queries are planned again, nothing else."""
   name, scenes, calls = "fixed_orientation", fo_scenes, []
