@@ -53,9 +53,7 @@ def check_pairs(folder, task_name: str, *, planner: str = "cbirrt",
     if not checkpoint:
       raise SystemExit("check_pairs: the feature record names no checkpoint; pass --checkpoint RUN")
   if "feature" in recs:
-    from jaxconn import query
-    path = pathlib.Path(checkpoint.format(task=task_name))
-    bundle = path if path.suffix == ".bundle" else path / query.BUNDLE_NAME
+    bundle = bench.bundle_path(task_name, checkpoint)
     if not bundle.is_file():  # prepare_queries would train one: not what a check should do
       raise SystemExit(f"check_pairs: no model bundle at {bundle}; rebuild it with the command "
                        "the record's README gives, or pass --checkpoint RUN")

@@ -329,12 +329,17 @@ def _config_estimate(spec: str) -> str:
   return part[:part.index(other)].strip() if other in part else part
 
 
+def bundle_path(task_name: str, checkpoint: str) -> pathlib.Path:
+  """``checkpoint`` (a run dir or bundle, may hold ``{task}``) -> the model bundle's path."""
+  from jaxconn import query
+  path = pathlib.Path(checkpoint.format(task=task_name))
+  return path / query.BUNDLE_NAME if path.suffix != ".bundle" else path
+
+
 def ensure_model(task_name: str, checkpoint: str, train_arg: str | None,
                  log=print):
   """-> FeatureModel from ``checkpoint`` (a run dir or bundle); trains it first if missing."""
-  from jaxconn import query
-  path = pathlib.Path(checkpoint.format(task=task_name))
-  bundle = path / query.BUNDLE_NAME if path.suffix != ".bundle" else path
+  bundle = bundle_path(task_name, checkpoint)
   if not bundle.is_file():
     from jaxconn import config_utils, train
     spec = f"{task_name}.py" + (f":{train_arg}" if train_arg else "")
@@ -345,6 +350,7 @@ def ensure_model(task_name: str, checkpoint: str, train_arg: str | None,
     t0 = time.perf_counter()
     train.train_and_evaluate(config_utils.load_config(spec), workdir)
     log(f"[bench] trained {task_name} in {time.perf_counter() - t0:.0f} s")
+  from jaxconn import query
   fm = query.FeatureModel.load(bundle)
   if fm.task != task_name:
     raise BenchError(f"{bundle} is a model of task {fm.task!r}, not {task_name!r}")
