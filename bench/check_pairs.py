@@ -15,7 +15,6 @@ or the seed changed). Exit status 0 when every pair matches, 1 otherwise.
 from __future__ import annotations
 
 import argparse
-import json
 import pathlib
 import sys
 import tempfile
@@ -41,10 +40,9 @@ def check_pairs(folder, task_name: str, *, planner: str = "cbirrt",
     path = bench.record_path(folder, task_name, planner, s)
     if path.exists():
       try:
-        recs[s] = json.loads(path.read_text())
-        recs[s]["queries"]  # pylint: disable=pointless-statement
-      except (json.JSONDecodeError, KeyError) as e:
-        raise SystemExit(f"check_pairs: {path} is not a benchmark record ({e})") from e
+        recs[s] = bench.read_record(path)
+      except bench.BenchError as e:
+        raise SystemExit(f"check_pairs: {e}") from e
   if not recs:
     raise SystemExit(f"check_pairs: no {planner} records of {', '.join(strategies)} under "
                      f"{folder / task_name}; give the benchmark's --out folder and a task it ran")

@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
-import json
 import math
 import pathlib
 import sys
@@ -49,10 +48,9 @@ def load_records(folder, task: str, planners: Sequence[str] = ("cbirrt",),
       if not path.exists():
         continue
       try:
-        queries = json.loads(path.read_text())["queries"]
-      except (json.JSONDecodeError, KeyError) as e:
-        raise SystemExit(f"scene_table: {path} is not a benchmark record ({e}); "
-                         "re-run the benchmark that wrote it") from e
+        queries = bench.read_record(path)["queries"]
+      except bench.BenchError as e:
+        raise SystemExit(f"scene_table: {e}") from e
       if num_scenes is not None:
         queries = {k: v for k, v in queries.items() if int(k) < num_scenes}
       label = column_label(planner, name, first=planner == planners[0])

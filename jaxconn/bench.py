@@ -8,8 +8,8 @@ For each task: load its seeded scenes (``jaxconn.scenes.load_scenes``: 3
 obstacle boxes, start / goal object poses and their IK candidate sets),
 choose one start and one goal candidate per scene and strategy, and solve all
 ``strategies x scenes`` queries in ONE batched ``cbirrt.plan`` call (or
-``--batch-scenes`` scenes at a time), obstacles being data of the compiled
-planner (``jaxconn.planning.tasks``).
+``--batch-scenes`` scenes or ``--batch-queries`` queries at a time), obstacles
+being data of the compiled planner (``jaxconn.planning.tasks``).
 
 Strategies (among the candidates that pass the planner's start / goal check
 with its collision margin, so that no strategy picks a pair the planner
@@ -242,6 +242,20 @@ def record_path(out: pathlib.Path, task: str, planner: str, strategy: str) -> pa
   return out / task / f"{planner}_{strategy}.json"
 
 
+def read_record(path: pathlib.Path) -> dict:
+  """A finished or partial benchmark record, read without settings to compare against
+  (tables, bench/scene_table.py, bench/check_pairs.py); BenchError names a file that is not one."""
+  try:
+    rec = json.loads(pathlib.Path(path).read_text())
+  except ValueError as e:
+    raise BenchError(f"{path}: unreadable record ({e}); re-run the benchmark that wrote it") from e
+  if not (isinstance(rec, dict) and rec.get("format") == FORMAT
+          and isinstance(rec.get("queries"), dict)):
+    raise BenchError(f"{path} is not a jaxconn benchmark record (no format {FORMAT!r} with "
+                     "queries); give the folder passed to the benchmark's --out")
+  return rec
+
+
 def load_record(path: pathlib.Path, settings: dict, head: dict, log=None) -> dict:
   """Existing record (settings must match) or a fresh one.
 
@@ -461,7 +475,7 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
              time_limit: float = 100.0, out: str | os.PathLike = "results",
              checkpoint: str = "runs/{task}", train_arg: str | None = None,
              scenes=None, seed: int = 0, batch_scenes: int | None = None,
-             check: int = 10, capacity: int = 32768, max_capacity: int = 262144,
+             batch_queries: int | None = None, check: int = 10, capacity: int = 32768, max_capacity: int = 262144,
              progress: bool = True,
              planner_overrides: dict | None = None, scenes_path: str | None = None,
              plan_fn: Callable | None = None, latent: dict | None = None,
@@ -471,12 +485,16 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
   ``scenes`` overrides ``load_scenes(task_name, scenes_path)``;
   ``planner_overrides`` are ``CBiRRTConfig`` fields (recorded in the
   settings); ``plan_fn`` overrides
-  ``cbirrt.plan`` (same signature; tests); ``check`` successful paths per
+  ``cbirrt.plan`` (same signature; tests); ``batch_scenes`` scenes (all their
+  strategies' queries) or ``batch_queries`` queries (scene by scene, strategies in
+  order) go into one plan call, default all; ``check`` successful paths per
   strategy are re-checked with ``PathChecker`` (seeded sample); ``latent``
   overrides ``LATENT_DEFAULTS`` (the latent planner's chart settings).
   """
   if planner not in PLANNERS:
     raise ValueError(f"unknown planner {planner!r}; use one of {PLANNERS}")
+  if batch_scenes and batch_queries:
+    raise ValueError("give batch_scenes or batch_queries, not both")
   for s in strategies:
     if s not in STRATEGIES:
       raise ValueError(f"unknown strategy {s!r}; use one of {STRATEGIES}")
@@ -533,17 +551,19 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
     if q.start_index < 0:  # no candidate the planner accepts: a failure
       _store(records[q.strategy], q, task_name, scenes, xml[q.scene], out, None,
              smask[row[q.scene]].sum(), gmask[row[q.scene]].sum(), None, None)
-  chunk = len(pending) if not batch_scenes else int(batch_scenes)
-  groups = [pending[k:k + chunk] for k in range(0, len(pending), chunk)]
+  if batch_queries:  # fixed-size calls: one compilation serves every strategy
+    n = int(batch_queries)
+    batches = [plannable[k:k + n] for k in range(0, len(plannable), n)]
+  else:
+    chunk = len(pending) if not batch_scenes else int(batch_scenes)
+    groups = [set(pending[k:k + chunk]) for k in range(0, len(pending), chunk)]
+    batches = [b for g in groups if (b := [q for q in plannable if q.scene in g])]
   bar = tqdm(total=len(plannable), desc=f"{task_name} {planner}", unit="query",
              disable=not progress, dynamic_ncols=True)
   plan_fn = plan_fn or cbirrt.plan
   root = jax.random.PRNGKey(seed)
   planned = 0
-  for group in groups:
-    batch = [q for q in plannable if q.scene in set(group)]
-    if not batch:
-      continue
+  for batch in batches:
     starts = np.stack([sq[row[q.scene], q.start_index] for q in batch])
     goals = np.stack([gq[row[q.scene], q.goal_index] for q in batch])
     bparams = jax.tree.map(lambda x: x[np.array([row[q.scene] for q in batch])],
@@ -558,7 +578,9 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
           p.status == cbirrt.Status.SOLVED)), refresh=False)
       bar.refresh()
 
-    scenes_txt = f"scene {group[0]}" if len(group) == 1 else f"{len(group)} scenes, {group[0]}-{group[-1]}"
+    group = sorted({q.scene for q in batch})
+    scenes_txt = (f"scene {group[0]}" if len(group) == 1
+                  else f"{len(group)} scenes, {group[0]}-{group[-1]}")
     log(f"[bench] {task_name}: planning {len(batch)} queries ({scenes_txt}) in one batch, "
         f"{time_limit:g} s limit" + (" (compiling first)" if not planned else ""))
     res = plan_fn(fns, cfg, starts, goals, bparams, task.lower, task.upper, keys,
@@ -697,10 +719,12 @@ def _ordering_lines(present: Sequence[str], recs: dict) -> list[str]:
 
 def _read_records(out: pathlib.Path, planner: str) -> dict[str, dict[str, dict]]:
   recs: dict[str, dict[str, dict]] = {}
-  for path in sorted(out.glob(f"*/{planner}_*.json")):
-    rec = json.loads(path.read_text())
-    if rec.get("format") == FORMAT:
-      recs.setdefault(rec["task"], {})[rec["strategy"]] = rec
+  folders = sorted(p.name for p in out.iterdir() if p.is_dir()) if out.is_dir() else []
+  for task in folders:
+    for s in sorted(STRATEGIES):  # by file name; not a glob: ompl_walks.json is no record
+      if (path := record_path(out, task, planner, s)).is_file():
+        rec = read_record(path)
+        recs.setdefault(rec["task"], {})[rec["strategy"]] = rec
   return recs
 
 
@@ -904,8 +928,12 @@ def main(argv: Sequence[str] | None = None) -> int:
                  help="latent planner: probability an extension steers in joint space")
   p.add_argument("--batch-scenes", type=int, default=0,
                  help="scenes per batched plan call (0: all in one); a call holds these "
-                 "scenes' queries of every --strategy given, so for one query at a time "
-                 "run one strategy per process with --batch-scenes 1")
+                 "scenes' queries of every --strategy given (for one query at a time "
+                 "see --batch-queries)")
+  p.add_argument("--batch-queries", type=int, default=0,
+                 help="queries per batched plan call instead, scene by scene, strategies "
+                 "in order: --batch-queries 1 plans each query alone, every strategy in "
+                 "one process and one compilation")
   p.add_argument("--capacity", type=int, default=32768,
                  help="initial tree capacity (nodes per tree)")
   p.add_argument("--max-capacity", type=int, default=262144,
@@ -916,6 +944,8 @@ def main(argv: Sequence[str] | None = None) -> int:
   args = p.parse_args(argv)
   tasks_ = _csv(args.task, ALL_TASKS, "task")
   strategies = _csv(args.strategy, STRATEGIES, "strategy")
+  if args.batch_scenes and args.batch_queries:
+    p.error("give --batch-scenes or --batch-queries, not both")
   if args.planner not in PLANNERS:
     raise SystemExit(f"jaxconn.bench: unknown planner {args.planner!r}; valid: "
                      f"{', '.join(PLANNERS)}")
@@ -925,7 +955,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         run_task(t, strategies=strategies, planner=args.planner, num_scenes=args.scenes,
                  time_limit=args.time_limit, out=args.out, checkpoint=args.checkpoint,
                  train_arg=args.train_config_arg, seed=args.seed,
-                 batch_scenes=args.batch_scenes or None, check=args.check,
+                 batch_scenes=args.batch_scenes or None,
+                 batch_queries=args.batch_queries or None, check=args.check,
                  capacity=args.capacity, max_capacity=args.max_capacity,
                  progress=not args.no_progress,
                  scenes_path=args.scenes_path,

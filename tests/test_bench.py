@@ -307,6 +307,40 @@ def test_record_survives_partial_runs(tmp_path, fo_scenes):
   assert calls == [2, 2]
 
 
+def test_batch_queries_plans_each_query_alone_with_the_same_inputs(tmp_path, fo_scenes):
+  """--batch-queries 1: one query per call, scene by scene, the inputs --batch-scenes gives."""
+  def run(out, **batching):
+    calls = []
+
+    def fake_plan(fns, cfg, starts, goals, params, lower, upper, keys, **kw):
+      calls.append((np.asarray(starts), np.asarray(goals), np.asarray(keys)))
+      return fake_result(starts, goals, np.ones(len(starts), bool), fail=0)
+
+    bench.run_task("fixed_orientation", strategies=("random", "joint"), num_scenes=2,
+                   time_limit=1.0, out=out, scenes=fo_scenes, check=0, progress=False,
+                   plan_fn=fake_plan, **batching)
+    return calls
+
+  alone = run(tmp_path / "q", batch_queries=1)
+  by_scene = run(tmp_path / "s", batch_scenes=1)
+  assert [len(c[0]) for c in alone] == [1, 1, 1, 1] and [len(c[0]) for c in by_scene] == [2, 2]
+  flat = [tuple(a[b] for a in c) for c in by_scene for b in range(len(c[0]))]
+  for (s1, g1, k1), (s2, g2, k2) in zip([tuple(a[0] for a in c) for c in alone], flat,
+                                        strict=True):
+    np.testing.assert_array_equal(s1, s2)
+    np.testing.assert_array_equal(g1, g2)
+    np.testing.assert_array_equal(k1, k2)
+  for s in ("random", "joint"):
+    a, b = (json.loads(bench.record_path(tmp_path / d, "fixed_orientation", "cbirrt", s)
+                       .read_text())["queries"] for d in ("q", "s"))
+    assert {k: (e["start_index"], e["goal_index"]) for k, e in a.items()} == \
+        {k: (e["start_index"], e["goal_index"]) for k, e in b.items()}
+    assert [e["batch"]["queries"] for e in a.values()] == [1, 1]
+  with pytest.raises(ValueError, match="batch_scenes or batch_queries"):
+    bench.run_task("fixed_orientation", out=tmp_path, scenes=fo_scenes, batch_scenes=1,
+                   batch_queries=1)
+
+
 def test_resuming_other_strategies_needs_no_model(tmp_path, fo_scenes, bundle_dir):
   """Feature-Space done, Random left: the model is neither loaded nor needed."""
   name, calls = "fixed_orientation", []

@@ -43,10 +43,13 @@ def test_missing_records_and_models_name_the_fix(tmp_path):
     cp.check_pairs(tmp_path, "fixed_orientation", strategies=("joint",))
   path = tmp_path / "fixed_orientation" / "cbirrt_feature.json"
   path.parent.mkdir(parents=True)
-  path.write_text(json.dumps({"queries": {}, "settings": {"seed": 0},
+  path.write_text(json.dumps({"format": "jaxconn-bench", "queries": {}, "settings": {"seed": 0},
                               "checkpoint": str(tmp_path / "gone" / "model.bundle")}))
   with pytest.raises(SystemExit, match="no model bundle at .*gone"):
     cp.check_pairs(tmp_path, "fixed_orientation", strategies=("feature",))
   path.write_text("{broken")
-  with pytest.raises(SystemExit, match="not a benchmark record"):
+  with pytest.raises(SystemExit, match="unreadable record.*re-run the benchmark"):
+    cp.check_pairs(tmp_path, "fixed_orientation", strategies=("feature",))
+  path.write_text(json.dumps({"queries": {}}))  # JSON, but no benchmark's
+  with pytest.raises(SystemExit, match="not a jaxconn benchmark record.*--out"):
     cp.check_pairs(tmp_path, "fixed_orientation", strategies=("feature",))

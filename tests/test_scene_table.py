@@ -21,7 +21,8 @@ def _entry(success, time_s=None, status="SOLVED", pair=(0, 1), length=None, ok=N
 def _write(folder, planner, strategy, queries):
   path = folder / "task" / f"{planner}_{strategy}.json"
   path.parent.mkdir(parents=True, exist_ok=True)
-  path.write_text(json.dumps({"queries": {str(k): v for k, v in queries.items()}}))
+  path.write_text(json.dumps({"format": st.bench.FORMAT,
+                              "queries": {str(k): v for k, v in queries.items()}}))
 
 
 def test_table_marks_lone_solvers_and_sums_up(tmp_path):
@@ -88,7 +89,10 @@ def test_missing_or_corrupt_records_name_the_fix(tmp_path):
     st.load_records(tmp_path, "task")
   (tmp_path / "task").mkdir()
   (tmp_path / "task" / "cbirrt_joint.json").write_text("{not json")
-  with pytest.raises(SystemExit, match="not a benchmark record"):
+  with pytest.raises(SystemExit, match="unreadable record"):
+    st.load_records(tmp_path, "task")
+  (tmp_path / "task" / "cbirrt_joint.json").write_text('{"format": "jaxconn-bench"}')
+  with pytest.raises(SystemExit, match="not a jaxconn benchmark record"):
     st.load_records(tmp_path, "task")
 
 
