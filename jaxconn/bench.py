@@ -813,10 +813,10 @@ def _settings_line(task: str, task_recs: dict, planner: str) -> str:
     grow = cfg.get("max_capacity", 0) > cfg["capacity"]
     step += (f", trees of {cfg['capacity']:,} nodes" +
              (f" growing to {cfg['max_capacity']:,}" if grow else ""))
-  who = "" if planner == "cbirrt" else f" {PEER_PLANNERS.get(planner, planner)}"
+  who = "" if planner == "cbirrt" else f" {planner_title(planner)}"
   if "latent" in st:
     la = st["latent"]
-    step += (f"; latent planner: d {la['latent_dim']}, latent step {la['step']:g}, "
+    step += (f"; latent dimension {la['latent_dim']}, latent step {la['step']:g}, "
              f"joint-space jumps {la['jump_prob']:g}, model {la['bundle_sha256'][:8]}")
   if fm := task_recs.get("feature", {}).get("model_sha256"):
     step += f"; feature model {fm[:8]}"

@@ -228,5 +228,6 @@ def test_bench_latent_planner_records_and_tables(tmp_path, fo_dataset):
   assert [p.name for p in written] == ["table1_latent.md", "success_rates_latent.png"]
   table = written[0].read_text()
   assert "8.230 ± 16.891 | 99 |" in table  # the paper's Latent Motion Joint-Space row
-  assert "latent step 0.1, joint-space jumps 0.25" in table
+  assert "- `fixed_orientation` latent planner: device " in table
+  assert "latent dimension 5, latent step 0.1, joint-space jumps 0.25" in table
   assert ptasks.latent_fns(tasks.get_task("fixed_orientation"), got[0].chart) is got[0]
