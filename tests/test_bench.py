@@ -1,14 +1,13 @@
 """Benchmark pipeline: real-task planning checked by MuJoCo's C API, strategies, records, tables.
 
 The real-task test compiles the planner for fixed_orientation (about a minute on a 2-core
-CPU); the dual_fixed one runs only with JAXCONN_SLOW_TESTS=1 (minutes on a CPU, run it on a
-GPU). Scenes come from a small stand-in with the arrays of ``jaxconn.scenes.Scenes``
+CPU); closed-chain paths (dual_fixed) are checked from committed benchmark records in
+test_check_paths.py, since compiling that planner takes minutes on a CPU. Scenes come from a small stand-in with the arrays of ``jaxconn.scenes.Scenes``
 (candidates from ``ik.solve_batch``), so the tests do not depend on packaged scene files.
 """
 
 import dataclasses
 import json
-import os
 import pathlib
 import subprocess
 
@@ -22,7 +21,6 @@ from jaxconn.planning import cbirrt
 from jaxconn.planning import check as check_lib
 from jaxconn.planning import tasks as ptasks
 
-SLOW = os.environ.get("JAXCONN_SLOW_TESTS") == "1"
 # Cheap planner settings for the CPU (fewer compiled edge sizes, no shortcutting).
 TEST_PLANNER = dict(step=0.05, lam=2.0, shortcut_iters=0)
 FAR = [[-1.6, 0.0, 0.1], [-1.6, 1.0, 0.1], [-1.6, -1.0, 0.1]]  # obstacles out of reach
@@ -50,12 +48,9 @@ class StandInScenes:
     return tasks.get_task(self.task_name).export_xml(path, obstacles=self.obstacles[i], **kw)
 
 
-def stand_in_scenes(name, num=2, seed=0, restarts=8, draws=128, near_goal=None):
+def stand_in_scenes(name, num=2, seed=0, restarts=8, draws=128):
   """Scenes whose start / goal object poses come from valid projected configurations (so IK
   has solutions); candidates = that configuration + distinct IK solutions from `restarts` seeds.
-
-  ``near_goal`` (rad): the goal configuration is a valid projection of the start moved by that
-  much along its null space (an easy query) instead of an independent random configuration.
   """
   task = tasks.get_task(name)
   fns = ptasks.task_fns(task)
@@ -66,22 +61,7 @@ def stand_in_scenes(name, num=2, seed=0, restarts=8, draws=128, near_goal=None):
   valid = lambda x: np.asarray(ptasks.candidate_ok(task, fns)(x[None], sp)[0])  # noqa: E731
   q, _, _ = project(task.random_q(key, (draws,)))
   q = np.asarray(q)[valid(q)]
-  if near_goal is None:
-    q = q[:2 * num]
-  else:
-    starts, goals = [], []
-    for qs in q:
-      ns = np.asarray(task.nullspace(jnp.asarray(qs)))
-      d = ns @ np.random.default_rng(len(starts)).normal(size=(16, ns.shape[1])).T   # (n, 16)
-      d = near_goal * d / np.linalg.norm(d, axis=0)
-      qg, _, _ = project(jnp.asarray(qs[:, None] + d, jnp.float32).T)
-      qg = np.asarray(qg)[valid(qg)]
-      if len(qg):
-        starts.append(qs)
-        goals.append(qg[0])
-      if len(starts) == num:
-        break
-    q = np.stack([x for pair in zip(starts, goals) for x in pair]) if starts else q[:0]
+  q = q[:2 * num]
   assert len(q) == 2 * num, "too few valid projected configurations"
   pos, mat = jax.vmap(task.object_pose)(jnp.asarray(q))
   boxes, active = task.scene_boxes(obstacles)
@@ -205,11 +185,6 @@ def test_fixed_orientation_paths_pass_mujoco_check_and_resume(tmp_path, bundle_d
   table = (tmp_path / "table1.md").read_text()
   assert "| Fixed Orientation | Feature-Space |" in table and "| 100 |" in table  # paper's 100 %
   assert "6.599 ± 11.533" in table and "2 scenes" in table
-
-
-@pytest.mark.skipif(not SLOW, reason="minutes of compilation on a CPU; JAXCONN_SLOW_TESTS=1")
-def test_dual_fixed_paths_pass_mujoco_check(tmp_path):
-  _run_and_check("dual_fixed", tmp_path, time_limit=30.0, draws=512, near_goal=0.3)
 
 
 def fake_result(starts, goals, ok, fail, capacity=0):
