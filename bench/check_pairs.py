@@ -35,17 +35,10 @@ def check_pairs(folder, task_name: str, *, planner: str = "cbirrt",
   from jaxconn import tasks
   from jaxconn.planning import tasks as ptasks
   folder = pathlib.Path(folder)
-  recs = {}
-  for s in strategies:
-    path = bench.record_path(folder, task_name, planner, s)
-    if path.exists():
-      try:
-        recs[s] = bench.read_record(path)
-      except bench.BenchError as e:
-        raise SystemExit(f"check_pairs: {e}") from e
-  if not recs:
-    raise SystemExit(f"check_pairs: no {planner} records of {', '.join(strategies)} under "
-                     f"{folder / task_name}; give the benchmark's --out folder and a task it ran")
+  try:
+    recs = bench.read_task_records(folder, task_name, planner, strategies)
+  except bench.BenchError as e:
+    raise SystemExit(f"check_pairs: {e}") from e
   if "feature" in recs and checkpoint is None:
     checkpoint = recs["feature"].get("checkpoint")
     if not checkpoint:
@@ -59,10 +52,10 @@ def check_pairs(folder, task_name: str, *, planner: str = "cbirrt",
   if scenes is None:
     scenes = bench.load_scenes(task_name)
   seeds = {r["settings"]["seed"] for r in recs.values()}
-  ids = {r["settings"].get("scenes") for r in recs.values()}
-  if ids != {bench.scenes_id(scenes)}:
-    raise SystemExit(f"check_pairs: the records ran on scenes {sorted(map(str, ids))}, the "
-                     f"packaged scenes are {bench.scenes_id(scenes)}; nothing to compare")
+  try:
+    bench.require_scenes(recs, scenes)
+  except bench.BenchError as e:
+    raise SystemExit(f"check_pairs: {e}; nothing to compare") from e
   todo = [bench.Query(int(k), s) for s, r in recs.items() for k, e in r["queries"].items()
           if e.get("start_index") is not None and e.get("start_index", -1) >= 0]
   with tempfile.TemporaryDirectory() as tmp:

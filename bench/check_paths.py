@@ -34,25 +34,17 @@ def check_paths(folder, task_name: str, *, planner: str = "cbirrt",
   from jaxconn import tasks
   from jaxconn.planning import check as check_lib
   folder = pathlib.Path(folder)
-  recs = {}
-  for s in strategies:
-    path = bench.record_path(folder, task_name, planner, s)
-    if path.exists():
-      try:
-        recs[s] = bench.read_record(path)
-      except bench.BenchError as e:
-        raise SystemExit(f"check_paths: {e}") from e
-  if not recs:
-    raise SystemExit(f"check_paths: no {planner} records of {', '.join(strategies)} under "
-                     f"{folder / task_name}; give the benchmark's --out folder and a task it ran")
+  try:
+    recs = bench.read_task_records(folder, task_name, planner, strategies)
+  except bench.BenchError as e:
+    raise SystemExit(f"check_paths: {e}") from e
   task = tasks.get_task(task_name)
   if scenes is None:
     scenes = bench.load_scenes(task_name)
-  ids = {r["settings"].get("scenes") for r in recs.values()}
-  if ids != {bench.scenes_id(scenes)}:
-    raise SystemExit(f"check_paths: the records ran on scenes {sorted(map(str, ids))}, the "
-                     f"packaged scenes are {bench.scenes_id(scenes)}; the start and goal "
-                     "indices cannot be resolved")
+  try:
+    bench.require_scenes(recs, scenes)
+  except bench.BenchError as e:
+    raise SystemExit(f"check_paths: {e}") from e
   result = {}
   for s, rec in recs.items():
     tol = float(rec["settings"].get("tol", 1e-3))

@@ -43,20 +43,19 @@ def load_records(folder, task: str, planners: Sequence[str] = ("cbirrt",),
   folder = pathlib.Path(folder)
   cols, main = {}, {}
   for planner in planners:
-    for s, name in bench.STRATEGY_NAMES.items():
-      path = bench.record_path(folder, task, planner, s)
-      if not path.exists():
-        continue
-      try:
-        queries = bench.read_record(path)["queries"]
-      except bench.BenchError as e:
-        raise SystemExit(f"scene_table: {e}") from e
+    try:
+      recs = bench.read_task_records(folder, task, planner, tuple(bench.STRATEGY_NAMES),
+                                     missing_ok=True)
+    except bench.BenchError as e:
+      raise SystemExit(f"scene_table: {e}") from e
+    for s, rec in recs.items():
+      queries = rec["queries"]
       if num_scenes is not None:
         queries = {k: v for k, v in queries.items() if int(k) < num_scenes}
-      label = column_label(planner, name, first=planner == planners[0])
+      label = column_label(planner, bench.STRATEGY_NAMES[s], first=planner == planners[0])
       cols[label] = queries
       if planner == planners[0]:
-        main[name] = label
+        main[bench.STRATEGY_NAMES[s]] = label
   if not cols:
     raise SystemExit(f"scene_table: no {'/'.join(planners)} records under {folder / task}; "
                      "give the folder passed to the benchmark's --out and a task it ran")

@@ -256,6 +256,30 @@ def read_record(path: pathlib.Path) -> dict:
   return rec
 
 
+def read_task_records(out, task: str, planner: str = "cbirrt",
+                      strategies: Sequence[str] = STRATEGIES, *,
+                      missing_ok: bool = False) -> dict[str, dict]:
+  """{strategy: record} of ``task`` / ``planner`` under ``out`` (the benchmark's --out), in
+  the order of ``strategies``. BenchError names an unreadable file and, unless
+  ``missing_ok``, a folder that holds none of them."""
+  out = pathlib.Path(out)
+  recs = {s: read_record(p) for s in strategies
+          if (p := record_path(out, task, planner, s)).is_file()}
+  if not recs and not missing_ok:
+    raise BenchError(f"no {planner} records of {', '.join(strategies)} under {out / task}; "
+                     "give the folder passed to the benchmark's --out and a task it ran")
+  return recs
+
+
+def require_scenes(recs: dict[str, dict], scenes) -> None:
+  """BenchError unless every record ran on ``scenes`` (their fingerprint)."""
+  ids = {r["settings"].get("scenes") for r in recs.values()}
+  if ids != {scenes_id(scenes)}:
+    raise BenchError(f"the records ran on scenes {sorted(map(str, ids))}, the packaged scenes "
+                     f"are {scenes_id(scenes)}; their recorded start and goal indices point "
+                     "into other candidate sets")
+
+
 def load_record(path: pathlib.Path, settings: dict, head: dict, log=None) -> dict:
   """Existing record (settings must match) or a fresh one.
 
@@ -720,11 +744,9 @@ def _ordering_lines(present: Sequence[str], recs: dict) -> list[str]:
 def _read_records(out: pathlib.Path, planner: str) -> dict[str, dict[str, dict]]:
   recs: dict[str, dict[str, dict]] = {}
   folders = sorted(p.name for p in out.iterdir() if p.is_dir()) if out.is_dir() else []
-  for task in folders:
-    for s in sorted(STRATEGIES):  # by file name; not a glob: ompl_walks.json is no record
-      if (path := record_path(out, task, planner, s)).is_file():
-        rec = read_record(path)
-        recs.setdefault(rec["task"], {})[rec["strategy"]] = rec
+  for task in folders:  # strategies by file name; not a glob: ompl_walks.json is no record
+    for rec in read_task_records(out, task, planner, sorted(STRATEGIES), missing_ok=True).values():
+      recs.setdefault(rec["task"], {})[rec["strategy"]] = rec
   return recs
 
 
