@@ -623,8 +623,9 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
     if not progress:  # the bar's part: one line per query
       for q in batch:
         e = records[q.strategy]["queries"][str(q.scene)]
-        t = "?" if e["time_s"] is None else f"{e['time_s']:.2f}"
-        log(f"[bench] {task_name} scene {q.scene} {q.strategy}: {e['status']} after {t} s, "
+        t = (f"after {e['time_s']:.2f} s" if e["time_s"] is not None  # solved ones only
+             else f"(limit {time_limit:g} s)")
+        log(f"[bench] {task_name} scene {q.scene} {q.strategy}: {e['status']} {t}, "
             f"{e['iterations']:,} iterations ({planned} of {len(plannable)})")
     if check:
       _check_sample(records, batch, task, out, check, seed, check_lib, starts, goals)

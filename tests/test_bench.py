@@ -185,6 +185,18 @@ def test_fixed_orientation_paths_pass_mujoco_check_and_resume(tmp_path, bundle_d
   table = (tmp_path / "table1.md").read_text()
   assert "| Fixed Orientation | Feature-Space |" in table and "| 100 |" in table  # paper's 100 %
   assert "6.599 ± 11.533" in table and "2 scenes" in table
+  # Our cells, recomputed from the records on disk: mean ± std of the solved queries' times,
+  # success %, n, mean path length, MuJoCo-C checks passed / made.
+  for s in records:
+    qs = list(json.loads(bench.record_path(tmp_path, name, "cbirrt", s).read_text())
+              ["queries"].values())
+    won = [q for q in qs if q["success"]]
+    t = np.array([q["time_s"] for q in won], np.float64)
+    checks = [q["check"] for q in qs if q["check"]]
+    cells = (f"{t.mean():.3f} ± {t.std():.3f} | {100 * len(won) / len(qs):.0f} | {len(qs)} | "
+             f"{np.mean([q['path_length'] for q in won]):.2f} | "
+             f"{sum(c['ok'] for c in checks)}/{len(checks)} |") if won else "- | 0 | "
+    assert f"| Fixed Orientation | {bench.STRATEGY_NAMES[s]} | {cells}" in table, s
 
 
 def fake_result(starts, goals, ok, fail, capacity=0):
@@ -255,8 +267,12 @@ def test_record_survives_partial_runs(tmp_path, fo_scenes):
   stale = tmp_path / "scenes_xml" / f"{name}_1.xml"  # left by other scene files
   stale.parent.mkdir(exist_ok=True)
   stale.write_text("<mujoco/>")
-  bench.run_task(name, num_scenes=2, **kw)
+  logs = []
+  bench.run_task(name, num_scenes=2, log=logs.append, **kw)
   assert calls == [2, 2]  # scene 0 then only scene 1
+  # Without the bar, one line per query; an unsolved one has no time, only the limit.
+  assert f"[bench] {name} scene 1 random: SOLVED after 0.50 s, 3 iterations (2 of 2)" in logs
+  assert f"[bench] {name} scene 1 joint: TIMEOUT (limit 1 s), 3 iterations (2 of 2)" in logs
   fresh = scenes.export_xml(1, tmp_path / "fresh.xml", shared_base=True)
   assert stale.read_text() == pathlib.Path(fresh).read_text()  # re-exported, not reused
   # A file (or a link to one) that already holds this MJCF is not rewritten.

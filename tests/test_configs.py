@@ -60,7 +60,7 @@ def test_config_loads_and_is_consistent(name, variant):
 
 
 def test_manifold_dims_match_tasks():
-  tasks = pytest.importorskip("jaxconn.tasks")
+  from jaxconn import tasks
   for name, (n, manifold_dim, _) in EXPECTED.items():
     if name == "swissroll":
       continue

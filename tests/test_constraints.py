@@ -81,11 +81,13 @@ def test_project_and_nullspace(name):
 def test_fixed_orientation_side_check():
   task = tasks.get_task("fixed_orientation")
   q0 = task.random_q(jax.random.PRNGKey(1), (128,))
-  q, ok, _ = jax.jit(jax.vmap(task.project))(q0)
+  q, ok, fnorm = jax.jit(jax.vmap(task.project))(q0)
   _, mat = jax.vmap(task.tool_poses)(q)
   up = np.asarray(mat[:, 0, 2, 0])  # tool x axis, world z component
-  assert np.all(up[np.asarray(ok)] > 0.9)
-  # Projections that converged onto the flipped branch (x axis down) are rejected.
-  _, _, fnorm = jax.vmap(task.project)(q)
+  ok = np.asarray(ok)
+  assert ok.any() and np.all(up[ok] > 0.9)
+  # Seeds that converged onto the flipped branch (x axis down: the residual, the axis' world
+  # x and y components, is zero there too) exist among random ones, and are all rejected.
   flipped = (np.asarray(fnorm) < 1e-4) & (up < -0.9)
-  assert not np.any(np.asarray(ok)[flipped])
+  assert flipped.any()
+  assert not ok[flipped].any()

@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from jaxconn import ik, tasks
+from jaxconn.planning import check as check_lib
 
 
 @pytest.mark.parametrize("name,n_poses", [("fixed_orientation", 24), ("dual", 12)])
@@ -28,14 +29,24 @@ def test_reachable_poses_are_solved(name, n_poses):
   keep = np.asarray(keep)
   assert keep.any(axis=1).mean() >= 0.9
   qs = np.asarray(qs)
-  # Independent check with MuJoCo C: the object site reaches the target; distinct solutions.
+  # Independent check with MuJoCo C (float64): the object site reaches the target position and
+  # orientation, the task's constraint holds (mj_kinematics residual, side check), no
+  # self-contact (mj_collision without scene boxes, as solved), limits; distinct solutions.
   data = mujoco.MjData(task.model)
+  checker = check_lib.PathChecker(task, task.mj_model(None, layers=()))
   for p in range(len(q_ref)):
     sols = qs[p][keep[p]]
     for s in sols:
       data.qpos[:] = s
       mujoco.mj_kinematics(task.model, data)
       np.testing.assert_allclose(data.site_xpos[task.object_site], pos[p], atol=2e-4)
+      rel = data.site_xmat[task.object_site].reshape(3, 3).T @ np.asarray(mat[p], np.float64)
+      skew = rel - rel.T  # 2 sin(angle) [axis]_x: well conditioned at small angles (arccos is not)
+      angle = np.arcsin(min(1.0, np.linalg.norm([skew[2, 1], skew[0, 2], skew[1, 0]]) / 2))
+      assert angle < 2e-4, angle
+      res, side = checker.residual(s)
+      assert np.linalg.norm(res) < 2e-4 and side
+      assert checker.collides(s) == 0
       assert np.all(s >= task.lower) and np.all(s <= task.upper)
     if len(sols) > 1:
       dist = np.linalg.norm(sols[:, None] - sols[None], axis=-1)

@@ -56,8 +56,9 @@ def test_knn_self_first_with_duplicates():
     assert set(idx[i, :3]) == {i % 50, i % 50 + 50, i % 50 + 100}
 
 
-def _reference_fuzzy_graph(idx: np.ndarray, dist: np.ndarray) -> np.ndarray:
-  """UMAP's definition (McInnes et al. 2018, Sec. 3.1), float64, dense."""
+def _reference_fuzzy_graph(idx: np.ndarray, dist: np.ndarray, directed: bool = False) -> np.ndarray:
+  """UMAP's definition (McInnes et al. 2018, Sec. 3.1), float64, dense (``directed``: the
+  per-row memberships before the fuzzy union)."""
   n, k = idx.shape
   target = np.log2(k)
   g = np.zeros((n, n))
@@ -72,7 +73,7 @@ def _reference_fuzzy_graph(idx: np.ndarray, dist: np.ndarray) -> np.ndarray:
       lo, hi = (lo, s) if p > target else (s, hi)
     sigma = max(s, 1e-3 * d.mean())
     g[i, idx[i, 1:]] = np.exp(-np.maximum(d[1:] - rho, 0.0) / sigma)
-  return g + g.T - g * g.T
+  return g if directed else g + g.T - g * g.T
 
 
 def test_fuzzy_graph_matches_reference_definition():
@@ -87,8 +88,11 @@ def test_fuzzy_graph_matches_reference_definition():
   np.testing.assert_array_equal(np.diag(dense), 0.0)
   np.testing.assert_allclose(dense, _reference_fuzzy_graph(idx, dist),
                              atol=2e-4)
-  # Each row's directed memberships sum to about log2(k) + 1 (rho term 1).
   assert g.dtype == np.float32
+  # The reference is calibrated as the definition asks: each row's directed memberships over
+  # its k - 1 neighbours (the nearest one at 1) sum to log2(k).
+  np.testing.assert_allclose(_reference_fuzzy_graph(idx, dist, directed=True).sum(1),
+                             np.log2(idx.shape[1]), rtol=1e-6)
 
 
 def test_blobs_are_separated_with_shapes_and_determinism():

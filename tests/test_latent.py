@@ -131,6 +131,29 @@ def test_chart_of_the_wrong_size_is_refused():
 # ------------------------------------------------------------------ model ---
 
 
+def _numpy_vae(variables, q, z):
+  """Independent float64 NumPy forward pass of latent.VAE: (posterior means of q, decode(z))."""
+  p = jax.device_get(variables["params"])
+  norm = jax.device_get(variables["norm"])
+  mean, std = np.asarray(norm["mean"], np.float64), np.asarray(norm["std"], np.float64)
+
+  def dense(h, name):
+    return h @ np.asarray(p[name]["kernel"], np.float64) + np.asarray(p[name]["bias"], np.float64)
+
+  def hidden(prefix):
+    return sorted((k for k in p if k.startswith(prefix) and k[len(prefix):].isdigit()),
+                  key=lambda k: int(k[len(prefix):]))
+
+  h = (np.asarray(q, np.float64) - mean) / std
+  for name in hidden("enc_"):
+    h = np.maximum(dense(h, name), 0.0)
+  mu = dense(h, "enc_mu")
+  h = np.asarray(z, np.float64)
+  for name in hidden("dec_"):
+    h = np.maximum(dense(h, name), 0.0)
+  return mu, dense(h, "dec_out") * std + mean
+
+
 @pytest.fixture(scope="module")
 def fo_dataset():
   """192 projected fixed_orientation configurations with their null-space bases."""
@@ -168,10 +191,16 @@ def test_vae_trains_resumes_bit_for_bit_and_loads(tmp_path, fo_dataset):
   z = lm.encode(fo_dataset["q"][:7])
   assert z.shape == (7, 5) and lm.decode(z).shape == (7, 7)
   assert lm.decode(z[None]).shape == (1, 7, 7)
+  # Both directions against an independent float64 NumPy forward pass of the bundle's weights.
+  mu_ref, q_ref = _numpy_vae(lm.variables, fo_dataset["q"][:7], z)
+  np.testing.assert_allclose(z, mu_ref, rtol=1e-4, atol=1e-4)
+  np.testing.assert_allclose(lm.decode(z), q_ref, rtol=1e-4, atol=1e-4)
   # The chart's one-point functions are the model's batched ones.
   chart = lm.chart()
   assert chart is lm.chart() and chart.dim == 5
   np.testing.assert_allclose(np.asarray(chart.encode(jnp.asarray(fo_dataset["q"][0]))), z[0],
+                             atol=1e-5)
+  np.testing.assert_allclose(np.asarray(chart.decode(jnp.asarray(z[0]))), lm.decode(z)[0],
                              atol=1e-5)
   with pytest.raises(ValueError, match="NaN"):
     lm.encode(np.full((2, 7), np.nan))
@@ -227,6 +256,8 @@ def test_bench_latent_planner_records_and_tables(tmp_path, fo_dataset):
   written = bench.write_tables(tmp_path / "out", "latent")
   assert [p.name for p in written] == ["table1_latent.md", "success_rates_latent.png"]
   table = written[0].read_text()
+  # Ours, by hand: the fake solves both scenes in 0.5 s with path length 1, nothing re-checked.
+  assert "| Fixed Orientation | Joint-Space | 0.500 ± 0.000 | 100 | 2 | 1.00 | 0/0 |" in table
   assert "8.230 ± 16.891 | 99 |" in table  # the paper's Latent Motion Joint-Space row
   assert "- `fixed_orientation` latent planner: device " in table
   assert "latent dimension 5, latent step 0.1, joint-space jumps 0.25" in table

@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from jaxconn import ik, tasks
+from jaxconn.planning import check as check_lib
 
 
 def test_registry_lists_names_on_unknown_task():
@@ -25,7 +26,7 @@ def test_smoke(name, tmp_path):
   task = tasks.get_task(name)
   assert (task.n, task.manifold_dim) == EXPECTED[name]
   key = jax.random.PRNGKey(0)
-  q0 = task.random_q(key, (8,))
+  q0 = task.random_q(key, (64,))  # tocabi_dual_fixed: none of the first 8 projections converge
   boxes, active = task.scene_boxes()
 
   @jax.jit
@@ -37,8 +38,8 @@ def test_smoke(name, tmp_path):
     return q, ok, f, d, ns, tp
 
   q, ok, f, d, ns, tp = run(q0)
-  assert q.shape == (8, task.n) and ns.shape == (8, task.n, task.manifold_dim)
-  assert tp.shape == (8, len(task.tool_sites), 3)
+  assert q.shape == (64, task.n) and ns.shape == (64, task.n, task.manifold_dim)
+  assert tp.shape == (64, len(task.tool_sites), 3)
   for x in (q, f, d, ns, tp):
     assert np.all(np.isfinite(np.asarray(x)))
   pos, mat = task.sample_object_poses(key, 2)
@@ -55,6 +56,24 @@ def test_smoke(name, tmp_path):
   mujoco.mj_kinematics(model, data)
   np.testing.assert_allclose(data.site_xpos[task.tool_sites], tp[0], atol=1e-5)
   assert model.npair == len(task.xml_pairs)
+  # Projection and null space against MuJoCo C in float64 (the exported scene's PathChecker):
+  # converged rows satisfy the constraint, and the basis is orthonormal, annihilated by the
+  # residual's central-difference Jacobian, and as wide as that Jacobian's null space.
+  ok = np.asarray(ok)
+  assert ok.any(), "no projection of 64 random seeds converged"
+  checker = check_lib.PathChecker(task, path)
+  for i in np.flatnonzero(ok)[:4]:
+    qi64 = np.asarray(q[i], np.float64)
+    f0, side = checker.residual(qi64)
+    assert np.linalg.norm(f0) < 2e-4 and side
+    basis = np.asarray(ns[i], np.float64)
+    np.testing.assert_allclose(basis.T @ basis, np.eye(task.manifold_dim), atol=1e-4)
+    eps = 1e-6
+    jac = np.stack([(checker.residual(qi64 + eps * e)[0] - checker.residual(qi64 - eps * e)[0])
+                    / (2 * eps) for e in np.eye(task.n)], axis=1)  # (m, n)
+    assert jac.shape == (task.n - task.manifold_dim, task.n)
+    np.testing.assert_allclose(jac @ basis, 0.0, atol=1e-4)
+    assert np.linalg.svd(jac, compute_uv=False)[-1] > 1e-2  # full row rank: no null direction missed
 
 
 @pytest.mark.parametrize("name", sorted(EXPECTED))
@@ -100,14 +119,26 @@ def test_tocabi_arms_mirror(rng):
   task = tasks.get_task("tocabi_dual")
   m = task.model
   d = mujoco.MjData(m)
-  q = rng.uniform(-1, 1, size=8)
-  # Mirroring: right joint angles equal left ones give the mirrored wrist position for q = 0
   d.qpos[:] = 0
   mujoco.mj_kinematics(m, d)
-  l, r = d.xpos[m.body("L_Wrist2_Link").id], d.xpos[m.body("R_Wrist2_Link").id]
-  np.testing.assert_allclose(l * [1, -1, 1], r, atol=1e-9)
-  assert l[1] > 0.8  # T-pose: the left hand far out along +y
-  del q
+  assert d.xpos[m.body("L_Wrist2_Link").id][1] > 0.8  # T-pose: the left hand far out along +y
+  # The right arm is the left one reflected in the xz plane (M = diag(1, -1, 1)). A reflection
+  # maps a rotation by t about axis a to one by t about -M a, and every right joint axis is
+  # +-(M a) as SPEC.md's table gives it, so right angles = -left angles put every right link at
+  # M x_left with orientation M R_left M, at any posture.
+  mirror = np.diag([1.0, -1.0, 1.0])
+  names = ["Shoulder1", "Shoulder2", "Shoulder3", "Armlink", "Elbow", "Forearm", "Wrist1",
+           "Wrist2"]
+  for q in [np.zeros(8), *rng.uniform(-1.5, 1.5, size=(3, 8))]:
+    for k, name in enumerate(names):
+      d.qpos[m.joint(f"L_{name}_Joint").qposadr[0]] = q[k]
+      d.qpos[m.joint(f"R_{name}_Joint").qposadr[0]] = -q[k]
+    mujoco.mj_kinematics(m, d)
+    for name in names:
+      bl, br = m.body(f"L_{name}_Link").id, m.body(f"R_{name}_Link").id
+      np.testing.assert_allclose(mirror @ d.xpos[bl], d.xpos[br], atol=1e-9)
+      np.testing.assert_allclose(mirror @ d.xmat[bl].reshape(3, 3) @ mirror,
+                                 d.xmat[br].reshape(3, 3), atol=1e-9)
 
 
 def test_check_q_errors():
