@@ -79,18 +79,11 @@ def check_pairs(folder, task_name: str, *, planner: str = "cbirrt",
 def main(argv: Sequence[str] | None = None) -> int:
   p = argparse.ArgumentParser(prog="python bench/check_pairs.py",
                               description=__doc__.split("\n\n")[0])
-  p.add_argument("folder", help="the benchmark's --out folder")
-  p.add_argument("task")
-  p.add_argument("--planner", default="cbirrt")
-  p.add_argument("--strategy", default=",".join(bench.STRATEGIES),
-                 help="comma list (default: all three)")
+  bench.add_record_args(p)
   p.add_argument("--checkpoint", default=None,
                  help="the feature model (run dir or bundle); default: the record's")
   args = p.parse_args(argv)
-  strategies = [s for s in args.strategy.split(",") if s]
-  bad = [s for s in strategies if s not in bench.STRATEGIES]
-  if bad:
-    p.error(f"unknown strategy {bad}; use {','.join(bench.STRATEGIES)}")
+  strategies = bench.record_strategies(p, args.strategy)
   result = check_pairs(args.folder, args.task, planner=args.planner, strategies=strategies,
                        checkpoint=args.checkpoint)
   for s, r in result.items():

@@ -76,17 +76,10 @@ def check_paths(folder, task_name: str, *, planner: str = "cbirrt",
 def main(argv: Sequence[str] | None = None) -> int:
   p = argparse.ArgumentParser(prog="python bench/check_paths.py",
                               description=__doc__.split("\n\n")[0])
-  p.add_argument("folder", help="the benchmark's --out folder")
-  p.add_argument("task")
-  p.add_argument("--planner", default="cbirrt")
-  p.add_argument("--strategy", default=",".join(bench.STRATEGIES),
-                 help="comma list (default: all three)")
+  bench.add_record_args(p)
   p.add_argument("--scenes", type=int, default=None, help="only scenes below this index")
   args = p.parse_args(argv)
-  strategies = [s for s in args.strategy.split(",") if s]
-  bad = [s for s in strategies if s not in bench.STRATEGIES]
-  if bad:
-    p.error(f"unknown strategy {bad}; use {','.join(bench.STRATEGIES)}")
+  strategies = bench.record_strategies(p, args.strategy)
   result = check_paths(args.folder, args.task, planner=args.planner, strategies=strategies,
                        num_scenes=args.scenes)
   for s, r in result.items():

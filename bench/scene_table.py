@@ -124,9 +124,7 @@ def scene_table(columns: Columns) -> str:
 def main(argv: Sequence[str] | None = None) -> int:
   p = argparse.ArgumentParser(prog="python bench/scene_table.py",
                               description=__doc__.split("\n\n")[0])
-  p.add_argument("folder", help="the benchmark's --out folder")
-  p.add_argument("task")
-  p.add_argument("--planner", default="cbirrt")
+  bench.add_record_args(p, strategy=False)
   p.add_argument("--peer", default=None, help="a second planner's records, e.g. ompl")
   p.add_argument("--scenes", type=int, default=None, help="only the first N scenes")
   p.add_argument("--out", default=None, help="write the table here instead of printing it")

@@ -937,6 +937,27 @@ def add_query_args(p: argparse.ArgumentParser, *, task_default: str,
   return p
 
 
+def add_record_args(p: argparse.ArgumentParser, *, strategy: bool = True) -> argparse.ArgumentParser:
+  """The arguments of the scripts that read a task's records (bench/check_pairs.py,
+  check_paths.py, scene_table.py): FOLDER TASK [--planner] [--strategy]."""
+  p.add_argument("folder", help="the benchmark's --out folder")
+  p.add_argument("task")
+  p.add_argument("--planner", default="cbirrt")
+  if strategy:
+    p.add_argument("--strategy", default=",".join(STRATEGIES),
+                   help="comma list (default: all three)")
+  return p
+
+
+def record_strategies(p: argparse.ArgumentParser, text: str) -> list[str]:
+  """A --strategy comma list -> strategies; an unknown one is a usage error naming the valid."""
+  strategies = [s for s in text.split(",") if s]
+  bad = [s for s in strategies if s not in STRATEGIES]
+  if bad:
+    p.error(f"unknown strategy {bad}; use {','.join(STRATEGIES)}")
+  return strategies
+
+
 def main(argv: Sequence[str] | None = None) -> int:
   p = argparse.ArgumentParser(prog="python -m jaxconn.bench", description=__doc__.split("\n\n")[0],
                               formatter_class=argparse.RawDescriptionHelpFormatter)
