@@ -18,6 +18,9 @@ else
   export PYTHONPATH="$PWD"
 fi
 export PYTHONUNBUFFERED=1 TF_CPP_MIN_LOG_LEVEL=2
+# Models packed by an earlier call (tar -xzf gpu_suite.tgz, then carry its models/ folder as
+# .gpu_models): restored into /tmp/runs so that plan / latent / allpairs need no new training.
+if [ -d .gpu_models ]; then mkdir -p /tmp/runs && cp -rn .gpu_models/. /tmp/runs/ && ls /tmp/runs; fi
 FINAL="${OUT:-results}"
 OUTDIR=/tmp/gpu_suite_out
 mkdir -p "$OUTDIR" "$FINAL" results
