@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The GPU benchmark suite in one call (device machine: Python 3.12, CUDA jax, no network).
 #
-#   bash bench/gpu_suite.sh [STAGES]   STAGES: comma list of kin,train,query,dual_data,kin_all,paper,models,plan,latent,allpairs
+#   bash bench/gpu_suite.sh [STAGES]   STAGES: comma list of kin,train,query,dual_data,ik,kin_all,paper,models,plan,latent,allpairs
 #
 # Installs the wheels carried in .whl/ (mujoco, mujoco-mjx, umap-learn, ...; see README),
 # runs the benchmarks, and packs results/*gpu*, the logs and the models into one archive,
@@ -47,6 +47,7 @@ t = time.perf_counter()
 p = data.generate('dual', dict(num_samples=50000, chunk_size=65536), '/tmp/data_dual', seed=0)
 print(f'dual 50k dataset: {time.perf_counter() - t:.1f} s -> {p}')
 np.savez_compressed('$OUTDIR/dual_q50k.npz', q=data.load_dataset(p)['q'])"  # for bench/labels.py --data
+[[ ",$STAGES," == *",ik,"* ]] && run ik "${IK_S:-300}" python3 bench/ik.py --poses 1000
 [[ ",$STAGES," == *",kin_all,"* ]] && run kinematics_all "${KIN_ALL_S:-200}" \
   python3 bench/kinematics.py --quick --tag _others \
   --tasks fixed_orientation,dual,tocabi_dual,tocabi_dual_fixed,triple

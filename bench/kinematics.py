@@ -289,21 +289,69 @@ def bench_jax_ops(task, batches: dict, ceil: dict, key, log) -> dict:
 
 # ----------------------------------------------------------------------------------------
 # MuJoCo C peer and accuracy.
+def reachable_poses(task, key, num: int, max_draws: int = 64) -> tuple[np.ndarray, int]:
+  """Up to ``num`` valid configurations (projected from uniform q, within limits, side check,
+  collision-free) and how many uniform q were drawn: batches of max(8 num, 1024) until ``num``
+  are found or ``max_draws`` batches are spent (triple keeps about 1 in 100)."""
+  batch = max(8 * num, 1024)
+
+  @jax.jit
+  def valid_projections(q0):
+    qp, ok, _ = jax.vmap(task.project)(q0)
+    return qp, ok & jax.vmap(task.is_valid)(qp)
+
+  found, drawn = [], 0
+  for b in range(max_draws):
+    qp, valid = valid_projections(task.random_q(jax.random.fold_in(key, b), (batch,)))
+    found.append(np.asarray(qp)[np.asarray(valid)])
+    drawn += batch
+    if sum(map(len, found)) >= num:
+      break
+  return np.concatenate(found)[:num], drawn
+
+
 def ik_reachable(task, key, num: int, restarts: int = 64, max_iters: int = 200) -> dict:
   """IK success on poses of random valid configurations (the >= 99% target of issue 2)."""
-  q0 = task.random_q(key, (max(8 * num, 256),))
-  qp, ok, _ = jax.jit(jax.vmap(task.project))(q0)
-  valid = np.asarray(ok & jax.vmap(task.is_valid)(qp))
-  q_ref = np.asarray(qp)[valid][:num]
+  q_ref, drawn = reachable_poses(task, key, num)
+  if not len(q_ref):
+    return {"poses": 0, "uniform_q_drawn": drawn, "restarts": restarts, "max_iters": max_iters,
+            "success_fraction": None, "mean_solutions": None, "seconds_incl_compile": 0.0,
+            "target": 0.99}
   pos, mat = jax.vmap(task.object_pose)(jnp.asarray(q_ref))
   t0 = time.perf_counter()
-  _, keep, _ = ik_lib.solve_batch(task, jax.random.fold_in(key, 1), pos, mat,
-                                  restarts=restarts, max_iters=max_iters)
-  keep = np.asarray(keep)
-  return {"poses": int(len(q_ref)), "restarts": restarts, "max_iters": max_iters,
-          "success_fraction": float(keep.any(-1).mean()),
+  _, keep, err = ik_lib.solve_batch(task, jax.random.fold_in(key, 1), pos, mat,
+                                    restarts=restarts, max_iters=max_iters)
+  keep, err = np.asarray(keep), np.asarray(err)
+  failed = np.flatnonzero(~keep.any(-1))
+  return {"poses": int(len(q_ref)), "uniform_q_drawn": drawn, "restarts": restarts,
+          "max_iters": max_iters, "success_fraction": float(keep.any(-1).mean()),
           "mean_solutions": float(keep.sum(-1).mean()),
+          "failed_poses": failed.tolist(),
+          "failed_best_pose_error": [float(np.min(err[i])) for i in failed],
           "seconds_incl_compile": time.perf_counter() - t0, "target": 0.99}
+
+
+def ik_markdown(reach: dict[str, dict]) -> list[str]:
+  """The 'IK on reachable poses' section: one row per task of ``ik_reachable`` results."""
+  lines = ["## IK on reachable poses", "",
+           "Object poses of random valid (projected, collision-free) configurations, "
+           "`ik.solve_batch` from random seeds; solved = at least one distinct valid solution "
+           "(limits, side check, collision-free, pose error < 1e-4, constraint < 1e-4). "
+           "Target >= 99%.", "",
+           "| task | poses (uniform q drawn) | restarts | iterations | solved | mean solutions "
+           "| unsolved: best pose error | s (incl. compile) |",
+           "|---|---|---|---|---|---|---|---|"]
+  for name, r in reach.items():
+    if not r["poses"]:
+      lines.append(f"| {name} | 0 ({r.get('uniform_q_drawn', 0):,}) | {r['restarts']} | "
+                   f"{r['max_iters']} | no valid q found | | | |")
+      continue
+    worst = ", ".join(f"{e:.1e}" for e in r.get("failed_best_pose_error", [])[:5])
+    drawn = f" ({r['uniform_q_drawn']:,})" if "uniform_q_drawn" in r else ""
+    lines.append(f"| {name} | {r['poses']}{drawn} | {r['restarts']} | {r['max_iters']} | "
+                 f"{r['success_fraction']:.1%} | {r['mean_solutions']:.1f} | {worst} | "
+                 f"{r['seconds_incl_compile']:.1f} |")
+  return lines
 
 
 def mujoco_c(task, q64: np.ndarray, repeats: int = 3) -> dict:
@@ -567,18 +615,7 @@ def markdown(result: dict) -> str:
               f"{ds['wall_s']:.1f} s wall (compile included; {ds['chunks']} chunks, "
               f"{ds['attempts']:,} attempts), acceptance {ds['acceptance_rate']:.1%}, "
               f"{ds['samples_per_s']:,.0f} samples/s.", ""]
-  lines += ["## IK on reachable poses", "",
-            "Object poses of random valid (projected, collision-free) configurations, "
-            "`ik.solve_batch` from random seeds; solved = at least one distinct valid solution "
-            "(limits, side check, collision-free, pose error < 1e-4, constraint < 1e-4). "
-            "Target >= 99%.", "",
-            "| task | poses | restarts | iterations | solved | mean solutions | s (incl. compile) |",
-            "|---|---|---|---|---|---|---|"]
-  for name, t in result["tasks"].items():
-    r = t["ik_reachable"]
-    lines.append(f"| {name} | {r['poses']} | {r['restarts']} | {r['max_iters']} | "
-                 f"{r['success_fraction']:.1%} | {r['mean_solutions']:.1f} | "
-                 f"{r['seconds_incl_compile']:.1f} |")
+  lines += ik_markdown({name: t["ik_reachable"] for name, t in result["tasks"].items()})
   lines += ["", "## Collision verdicts against MuJoCo C", "",
             "Random q within limits, 3 random obstacle boxes + the fixed scene; `mj_collision` "
             "on the exported model (its `<pair>` list is ours) vs `task.min_distance` > 0.", "",
@@ -664,7 +701,7 @@ def main():
     reach = ik_reachable(task, jax.random.fold_in(key, 11),
                          IK_REACH_POSES[platform if not args.quick else "quick"])
     log(f"  {name:18s} ik on {reach['poses']} reachable poses, {reach['restarts']} restarts: "
-        f"{reach['success_fraction']:.1%} solved")
+        + (f"{reach['success_fraction']:.1%} solved" if reach["poses"] else "no valid q found"))
     result["tasks"][name] = {
         "nbody": int(task.model.nbody), "nq": task.n, "tool_sites": len(task.tool_sites),
         "ngeom": int(task.model.ngeom), "self_pairs": task.collision.num_self_pairs,

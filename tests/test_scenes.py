@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from jaxconn import scenes, tasks
+from jaxconn.planning import check as check_lib
 from jaxconn.planning import tasks as ptasks
 
 TASK = "dual_fixed"
@@ -145,16 +146,28 @@ def test_packaged_candidates_pass_the_planners_check(name):
     assert len(bad) == 0, f"{len(bad)} stored candidates fail candidate_ok, e.g. (scene, k) {bad[:5].tolist()}"
 
 
-def test_packaged_triple_candidates_valid_with_mujoco():
-  s = scenes.load_scenes("triple")
+@pytest.mark.parametrize("name", sorted(scenes.SCENE_SPECS))
+def test_packaged_candidates_valid_with_mujoco(name):
+  """The IK solutions stored in the packaged scenes (the first two scenes of every task), checked
+  with MuJoCo C alone in float64: the held object at the scene's pose, the task's constraint
+  (PathChecker residual and side check), joint limits, no contact within the 5 mm margin."""
+  s = scenes.load_scenes(name)
   task = s.task
   for i in range(2):
     model = task.mj_model(obstacles=s.obstacles_for(i), layers=("mount", "scene"))
-    data = mujoco.MjData(model)
-    for cands, pos in ((s.start_candidates(i), s.start_pos[i]), (s.goal_candidates(i), s.goal_pos[i])):
-      for q in cands[:4].astype(np.float64):
-        data.qpos[:] = q
-        mujoco.mj_kinematics(model, data)
-        mujoco.mj_collision(model, data)
-        assert data.ncon == 0
+    model.geom_margin[:] = scenes.MARGIN
+    checker = check_lib.PathChecker(task, model)
+    data = checker.data
+    for cands, pos, mat in ((s.start_candidates(i), s.start_pos[i], s.start_mat[i]),
+                            (s.goal_candidates(i), s.goal_pos[i], s.goal_mat[i])):
+      assert len(cands) >= scenes.MIN_CANDIDATES
+      for q in cands.astype(np.float64):
+        assert np.all(q >= task.lower) and np.all(q <= task.upper)
+        res, side = checker.residual(q)
+        assert np.linalg.norm(res) < 2e-4 and side, (i, np.linalg.norm(res), side)
         np.testing.assert_allclose(data.site_xpos[task.object_site], pos, atol=2e-4)
+        r_obj = data.site_xmat[task.object_site].reshape(3, 3)
+        assert _rot_angle(r_obj.T @ mat) < 2e-4
+        mujoco.mj_collision(model, data)
+        assert data.ncon == 0, (i, [[model.geom(g).name for g in pair]
+                                    for pair in data.contact.geom[:3]])
