@@ -611,7 +611,7 @@ def main(argv: Sequence[str] | None = None) -> int:
               bin_mode=args.bin_mode, scenes_path=args.scenes_path,
               progress=not args.no_progress,
               command=" ".join(["python -m jaxconn.allpairs"] + argv))
-  except AllPairsError as e:
+  except (AllPairsError, bench.BenchError) as e:
     raise SystemExit(f"jaxconn.allpairs: {e}") from e
   for path in [record_path(args.out, args.task)] + write_report(rec, args.out):
     print(f"[allpairs] wrote {path}")

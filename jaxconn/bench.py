@@ -341,7 +341,10 @@ def load_scenes(task_name: str, path: str | None = None):
   except ImportError as e:
     raise BenchError("jaxconn.scenes is not available; it provides the seeded "
                      f"benchmark scenes ({e})") from e
-  return scenes_lib.load_scenes(task_name, path)
+  try:
+    return scenes_lib.load_scenes(task_name, path)
+  except (FileNotFoundError, ValueError) as e:  # the message names the file and the fix
+    raise BenchError(str(e)) from e
 
 
 def scenes_id(scenes) -> str | None:
@@ -378,6 +381,11 @@ def ensure_model(task_name: str, checkpoint: str, train_arg: str | None,
                  log=print):
   """-> FeatureModel from ``checkpoint`` (a run dir or bundle); trains it first if missing."""
   bundle = bundle_path(task_name, checkpoint)
+  from jaxconn import query
+  if not bundle.is_file() and bundle.name != query.BUNDLE_NAME:
+    # Training writes <workdir>/model.bundle: a missing foo.bundle cannot be trained into.
+    raise BenchError(f"no model bundle at {bundle}: pass an existing .bundle file, or a run "
+                     f"directory (trained first if it holds no {query.BUNDLE_NAME})")
   if not bundle.is_file():
     from jaxconn import config_utils, train
     spec = f"{task_name}.py" + (f":{train_arg}" if train_arg else "")
@@ -386,10 +394,18 @@ def ensure_model(task_name: str, checkpoint: str, train_arg: str | None,
         f"--config {spec} into {workdir} (the config's estimate: "
         f"{_config_estimate(spec)})")
     t0 = time.perf_counter()
-    train.train_and_evaluate(config_utils.load_config(spec), workdir)
+    try:
+      train.train_and_evaluate(config_utils.load_config(spec), workdir)
+    except (train.CheckpointError, FloatingPointError) as e:
+      raise BenchError(
+          f"training the {task_name} model in {workdir} failed: {e} (the benchmark trains "
+          f"with the config's settings; to pass options, run python -m jaxconn.train --config "
+          f"{spec} --workdir {workdir} yourself, then the benchmark again)") from e
     log(f"[bench] trained {task_name} in {time.perf_counter() - t0:.0f} s")
-  from jaxconn import query
-  fm = query.FeatureModel.load(bundle)
+  try:
+    fm = query.FeatureModel.load(bundle)
+  except query.BundleError as e:
+    raise BenchError(str(e)) from e
   if fm.task != task_name:
     raise BenchError(f"{bundle} is a model of task {fm.task!r}, not {task_name!r}")
   return fm, str(bundle)
@@ -526,7 +542,7 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
   import jax.numpy as jnp
   from tqdm.auto import tqdm
 
-  from jaxconn import tasks
+  from jaxconn import query, tasks
   from jaxconn.planning import cbirrt
   from jaxconn.planning import check as check_lib
   from jaxconn.planning import tasks as ptasks
@@ -536,6 +552,8 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
   if scenes is None:
     scenes = load_scenes(task_name, scenes_path)
   num = min(int(num_scenes), len(scenes.obstacles))
+  if num < num_scenes:
+    log(f"[bench] {task_name}: the scene file holds {num} scenes; planning those, not {num_scenes}")
   cfg = ptasks.planner_config(**{"capacity": capacity, "max_capacity": max_capacity,
                                  **(planner_overrides or {})})
   fns = base_fns = ptasks.task_fns(task)
@@ -545,10 +563,12 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
   if planner == "latent":
     from jaxconn import latent as latent_lib
     chart_kw = {**LATENT_DEFAULTS, **(latent or {})}
+    run_dir = pathlib.Path(checkpoint.format(task=task_name))
+    if run_dir.suffix == ".bundle":  # the feature model's bundle: its VAE is in its run dir
+      run_dir = run_dir.parent
     try:
-      lm, lbundle = latent_lib.ensure_latent(task_name, checkpoint.format(task=task_name),
-                                             progress=progress, log=log)
-    except (FileNotFoundError, ValueError) as e:
+      lm, lbundle = latent_lib.ensure_latent(task_name, run_dir, progress=progress, log=log)
+    except (FileNotFoundError, ValueError, FloatingPointError, query.BundleError) as e:
       raise BenchError(str(e)) from e
     fns = ptasks.latent_fns(task, lm.chart(**chart_kw))
     settings["latent"] = {**chart_kw, "latent_dim": lm.latent_dim,
@@ -917,13 +937,27 @@ def _csv(text: str, valid: Sequence[str], what: str) -> list[str]:
   return items
 
 
+def positive(kind: type) -> Callable[[str], Any]:
+  """argparse type: a finite number > 0 of ``kind`` (int or float), else a usage error."""
+  def parse(text: str):
+    try:
+      value = kind(text)
+    except ValueError:
+      raise argparse.ArgumentTypeError(f"{text!r} is not a{'n integer' if kind is int else ' number'}") from None
+    if not (math.isfinite(value) and value > 0):
+      raise argparse.ArgumentTypeError(f"must be a finite number > 0, got {text!r}")
+    return value
+  parse.__name__ = f"positive {kind.__name__}"
+  return parse
+
+
 def add_query_args(p: argparse.ArgumentParser, *, task_default: str,
                    time_help: str) -> argparse.ArgumentParser:
   """The options that define a benchmark's queries (shared with bench/peers/)."""
   p.add_argument("--task", default=task_default, help="comma list of tasks")
   p.add_argument("--strategy", default=",".join(STRATEGIES), help="comma list of strategies")
-  p.add_argument("--scenes", type=int, default=100, help="scenes per task (first N)")
-  p.add_argument("--time-limit", type=float, default=100.0, help=time_help)
+  p.add_argument("--scenes", type=positive(int), default=100, help="scenes per task (first N)")
+  p.add_argument("--time-limit", type=positive(float), default=100.0, help=time_help)
   p.add_argument("--checkpoint", default="runs/{task}",
                  help="run dir or bundle; '{task}' is replaced (default runs/{task})")
   p.add_argument("--train-config-arg", default=None, choices=["quick"],

@@ -114,8 +114,21 @@ def solve_many(task, key, obj_pos, obj_mat, boxes=None, active=None, *, restarts
                                              boxes=boxes, active=active, max_iters=max_iters))(keys, obj_pos, obj_mat)
 
 
-solve_batch = jax.jit(solve_many, static_argnames=("task", "restarts", "max_keep", "max_iters"))
-solve_batch.__doc__ = "Jitted `solve_many` (task and sizes static)."
+_solve_many_jit = jax.jit(solve_many, static_argnames=("task", "restarts", "max_keep", "max_iters"))
+
+
+def solve_batch(task, key, obj_pos, obj_mat, boxes=None, active=None, *, restarts: int = 64,
+                max_keep: int | None = None, max_iters: int = 100):
+  """Jitted `solve_many` (task and sizes static). Concrete poses are checked on the host first
+  (`check_pose`: shapes, NaN, proper rotations), so a bad pose is an error that names it rather
+  than an empty result that looks like an unreachable pose."""
+  if not any(isinstance(x, jax.core.Tracer) for x in (obj_pos, obj_mat)):
+    check_pose(obj_pos, obj_mat)
+    if np.ndim(obj_pos) != 2:
+      raise ValueError(f"solve_batch takes P poses: pos (P, 3), mat (P, 3, 3); got pos "
+                       f"{np.shape(obj_pos)} (use solve_pose for one pose)")
+  return _solve_many_jit(task, key, obj_pos, obj_mat, boxes, active, restarts=restarts,
+                         max_keep=max_keep, max_iters=max_iters)
 
 
 def check_pose(obj_pos, obj_mat):

@@ -97,11 +97,14 @@ class LabelSet:
     embeddings: (K, N, d) float32 UMAP embeddings, or None when not kept.
     stats: K dicts with n_neighbors, min_dist, n_clusters, noise_fraction,
       seconds (UMAP layout + HDBSCAN of that scale).
+    config: the resolved label settings (defaults merged with the overrides) that
+      ``compute_labels`` used; None for a LabelSet read from a file alone.
   """
   labels: np.ndarray
   scales: tuple[tuple[int, float], ...]
   embeddings: np.ndarray | None
   stats: list[dict]
+  config: dict | None = None
 
 
 def default_label_config() -> ml_collections.ConfigDict:
@@ -532,7 +535,7 @@ def compute_labels(x: np.ndarray,
           raise ValueError(f"it holds scales {ls.scales}, labels "
                            f"{ls.labels.shape}; expected {scales}")
         say(f"labels: cache hit {path}")
-        return ls
+        return dataclasses.replace(ls, config=c)
       except ValueError as e:
         warnings.warn(f"label cache file {path} is unreadable ({e}); "
                       f"recomputing and overwriting it", RuntimeWarning)
@@ -596,7 +599,7 @@ def compute_labels(x: np.ndarray,
                 n_clusters=int(results[(k, md)][0].max()) + 1,
                 noise_fraction=float(np.mean(results[(k, md)][0] < 0)),
                 seconds=float(results[(k, md)][2])) for k, md in scales]
-  ls = LabelSet(labels=labels, scales=scales, embeddings=emb, stats=stats)
+  ls = LabelSet(labels=labels, scales=scales, embeddings=emb, stats=stats, config=c)
   say(f"labels: {len(scales)} scales in {time.perf_counter() - t_all:.1f} s "
       f"({n_workers} worker(s))")
   if path is not None:

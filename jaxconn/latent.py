@@ -401,7 +401,7 @@ def ensure_latent(task_name: str, run: str | os.PathLike, cfg: LatentConfig = La
   if not bundle.is_file():
     run_dir = bundle.parent.parent
     log(f"[latent] no latent model at {bundle}: training one ({cfg.epochs} epochs; about "
-        "2-5 minutes on a 2-core CPU for 20,000 samples) from the dataset of {run_dir}")
+        f"2-5 minutes on a 2-core CPU for 20,000 samples) from the dataset of {run_dir}")
     name, dataset = _run_dataset(run_dir, task_name, progress)
     train_latent(name, dataset, bundle.parent, cfg, progress=progress, log=log)
   lm = LatentModel.load(bundle)

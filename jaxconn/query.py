@@ -146,6 +146,11 @@ def restore_variables(expected: Any, variables: Mapping[str, Any]) -> dict:
   if bad:
     raise BundleError(
         f"bundle parameter shapes do not match its header: {bad}")
+  nonfinite = [jax.tree_util.keystr(k) for k, v in jax.tree_util.tree_leaves_with_path(variables)
+               if not np.all(np.isfinite(np.asarray(v)))]
+  if nonfinite:
+    raise BundleError(f"bundle parameters {nonfinite[:3]} hold NaN or inf (a diverged "
+                      "training run); retrain with a lower config.train.lr")
   return variables
 
 
@@ -219,7 +224,10 @@ class FeatureModel:
   def load(cls, path: str | os.PathLike) -> "FeatureModel":
     """Run directory (holding model.bundle) or bundle file -> FeatureModel."""
     header, variables = read_bundle(path)
-    return cls(header, variables)
+    try:
+      return cls(header, variables)
+    except BundleError as e:
+      raise BundleError(f"{_bundle_path(path)}: {e}") from e
 
   def __repr__(self) -> str:
     return (f"FeatureModel(task={self.task!r}, n={self.n}, "
@@ -248,6 +256,12 @@ class FeatureModel:
 
   def distance(self, qa: Any, qb: Any) -> jax.Array:
     """qa (..., n), qb (..., n) (broadcast) -> ||phi(qa) - phi(qb)|| (...)."""
+    qa, qb = _as_host(qa, "qa", self.n), _as_host(qb, "qb", self.n)
+    try:
+      np.broadcast_shapes(qa.shape[:-1], qb.shape[:-1])
+    except ValueError:
+      raise ValueError(f"qa {qa.shape} and qb {qb.shape}: batch shapes "
+                       f"{qa.shape[:-1]} and {qb.shape[:-1]} do not broadcast") from None
     fa, fb = self.embed(qa), self.embed(qb)
     return jnp.linalg.norm(fa - fb, axis=-1)
 

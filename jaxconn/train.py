@@ -46,7 +46,7 @@ import orbax.checkpoint as ocp
 from absl import app, flags, logging
 from tqdm.auto import tqdm
 
-from jaxconn import config_utils, query, sharding
+from jaxconn import _io, config_utils, query, sharding
 from jaxconn.nn import augment, losses, models
 
 __all__ = ["TrainState", "make_train_step", "train_and_evaluate"]
@@ -204,9 +204,42 @@ def _project_fn(config, project):
   return tasks.get_task(config.task).project
 
 
+def _write_text(path: pathlib.Path, text: str) -> None:
+  _io.atomic_write(path, lambda f: f.write(text))
+
+
 def _write_config(config: ml_collections.ConfigDict, workdir: pathlib.Path):
-  (workdir / "config.json").write_text(config.to_json_best_effort(indent=2))
-  (workdir / "config.txt").write_text(str(config))
+  _write_text(workdir / "config.json", config.to_json_best_effort(indent=2))
+  _write_text(workdir / "config.txt", str(config))
+
+
+def check_train_config(tc: ml_collections.ConfigDict) -> None:
+  """Raises ValueError naming the first config.train value that cannot train a model."""
+  for key in ("epochs", "batch_size", "log_every", "checkpoint_every"):
+    v = tc[key]
+    if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v < 1:
+      raise ValueError(f"config.train.{key} must be a positive integer, got {v!r}; "
+                       f"e.g. --config.train.{key}=100")
+  for key in ("lr", "tau"):
+    v = tc[key]
+    if not (isinstance(v, (int, float)) and np.isfinite(v) and v > 0):
+      raise ValueError(f"config.train.{key} must be a finite number > 0, got {v!r}")
+  if not (isinstance(tc.sigma, (int, float)) and np.isfinite(tc.sigma) and tc.sigma >= 0):
+    raise ValueError(f"config.train.sigma must be a finite number >= 0, got {tc.sigma!r}")
+
+
+def _require_finite(params, what: str, workdir: pathlib.Path) -> None:
+  """Refuses to store parameters holding NaN / inf (a checkpoint or bundle that would embed
+  every configuration to NaN)."""
+  bad = [jax.tree_util.keystr(path) for path, leaf in
+         jax.tree_util.tree_leaves_with_path(jax.device_get(params))
+         if not np.all(np.isfinite(np.asarray(leaf)))]
+  if bad:
+    raise FloatingPointError(
+        f"the parameters {', '.join(bad[:3])} hold NaN or inf at {what} (workdir {workdir}); "
+        "nothing was written. Lower config.train.lr or check the dataset for NaN / duplicate "
+        "samples; resume from the last checkpoint in checkpoints/ or start afresh with "
+        "--config.train.resume=False.")
 
 
 def _checkpoint_manager(ckpt_dir: pathlib.Path) -> ocp.CheckpointManager:
@@ -271,6 +304,34 @@ def _check_resumable(workdir: pathlib.Path, ckpt_dir: pathlib.Path, config):
         "afresh, or use another --workdir.")
 
 
+_LABEL_SETTINGS = "labels_config.json"
+
+
+def _record_label_settings(workdir: pathlib.Path, ckpt_dir: pathlib.Path, labelset: Any, *,
+                           resumed: bool) -> None:
+  """Writes the resolved label settings the run trains on (``LabelSet.config``: defaults
+  merged with config.labels) to labels_config.json; a resumed run whose labels were made
+  with other settings (a changed default, say) is refused."""
+  settings = getattr(labelset, "config", None)
+  if settings is None:  # labels passed in as an array: nothing to record
+    return
+  settings = json.loads(json.dumps(settings, default=str))
+  path = workdir / _LABEL_SETTINGS
+  if resumed and path.exists():
+    try:
+      old = json.loads(path.read_text())
+    except json.JSONDecodeError as e:
+      raise CheckpointError(f"{path} is not JSON ({e}); delete it to resume, or start afresh "
+                            "with --config.train.resume=False") from None
+    diff = changed_settings(old, settings, lambda key: key == "n_jobs")
+    if diff:
+      raise CheckpointError(
+          f"the checkpoint in {ckpt_dir} was trained on labels made with other settings "
+          f"(differs in {diff}; {path} holds the old ones): set them back with "
+          "--config.labels.<key>=..., or start afresh with --config.train.resume=False")
+  _write_text(path, json.dumps(settings, indent=2))
+
+
 def _as_tree(state: TrainState) -> dict[str, Any]:
   return {"params": state.params, "opt_state": state.opt_state,
           "norm": state.norm}
@@ -279,7 +340,18 @@ def _as_tree(state: TrainState) -> dict[str, Any]:
 def _read_metrics(path: pathlib.Path, upto_epoch: int) -> list[dict]:
   if not path.exists():
     return []
-  rows = [json.loads(line) for line in path.read_text().splitlines() if line]
+  rows = []
+  for k, line in enumerate(lines := path.read_text().splitlines()):
+    if not line:
+      continue
+    try:
+      rows.append(json.loads(line))
+    except json.JSONDecodeError:
+      if k == len(lines) - 1:  # a line torn by a kill while it was appended: dropped
+        break
+      raise CheckpointError(f"{path} line {k + 1} is not JSON; delete the file (the metrics "
+                            "before the last checkpoint are lost) or start afresh with "
+                            "--config.train.resume=False") from None
   return [r for r in rows if r["epoch"] <= upto_epoch]
 
 
@@ -323,7 +395,7 @@ def _plot_loss(rows: list[dict], scales: list, path: pathlib.Path):
   ax.set(xlabel="epoch", ylabel="multi-scale InfoNCE", title="training loss")
   ax.legend(fontsize=6)
   fig.tight_layout()
-  fig.savefig(path, dpi=120)
+  _io.atomic_write(path, lambda f: fig.savefig(f, dpi=120, format="png"), mode="wb")
   plt.close(fig)
 
 
@@ -347,7 +419,7 @@ def _plot_features(f: np.ndarray, y: np.ndarray, scales: list,
     ax.set_yticks([])
   fig.suptitle("PCA of learned features, coloured by pseudo-label")
   fig.tight_layout()
-  fig.savefig(path, dpi=120)
+  _io.atomic_write(path, lambda f: fig.savefig(f, dpi=120, format="png"), mode="wb")
   plt.close(fig)
 
 
@@ -370,8 +442,9 @@ def train_and_evaluate(
   ``config.train.reproject``) replace the default stages, e.g. in tests.
   """
   workdir = pathlib.Path(workdir)
-  workdir.mkdir(parents=True, exist_ok=True)
   tc = config.train
+  check_train_config(tc)
+  workdir.mkdir(parents=True, exist_ok=True)
   ckpt_dir = workdir / "checkpoints"
   if not tc.resume and ckpt_dir.exists():
     shutil.rmtree(ckpt_dir)
@@ -404,6 +477,12 @@ def train_and_evaluate(
 
   mngr = _checkpoint_manager(ckpt_dir)
   state, start_epoch = _restore(mngr, ckpt_dir, state)
+  _record_label_settings(workdir, ckpt_dir, labelset, resumed=start_epoch > 0)
+  if start_epoch > tc.epochs:
+    raise CheckpointError(
+        f"the checkpoint in {ckpt_dir} is at epoch {start_epoch}, past config.train.epochs="
+        f"{tc.epochs}; resume with --config.train.epochs={start_epoch} or more, or start "
+        "afresh with --config.train.resume=False")
   metrics_path = workdir / "metrics.jsonl"
   rows = _read_metrics(metrics_path, start_epoch)
   _write_jsonl(metrics_path, rows)
@@ -443,6 +522,7 @@ def train_and_evaluate(
         f.write(json.dumps(row) + "\n")
       bar.set_postfix(loss=f"{loss:.4f}")
     if done % tc.checkpoint_every == 0 or done == tc.epochs:
+      _require_finite(state.params, f"the epoch-{done} checkpoint", workdir)
       mngr.save(done, args=ocp.args.StandardSave(_as_tree(state)))
   jax.block_until_ready(state)
   train_seconds = time.perf_counter() - t0
@@ -459,6 +539,7 @@ def _evaluate(config, workdir, state, q, y, scales, labelset, dataset, rows,
               train_seconds, *, epochs_run, steps_per_epoch):
   """Bundle export, pictures, label agreement; writes summary.json."""
   variables = {"params": state.params, "norm": state.norm}
+  _require_finite(variables, "the model export", workdir)
   bundle = query.save_bundle(
       workdir / query.BUNDLE_NAME, variables, task=config.task, n=q.shape[1],
       model=config.model.to_dict(),
@@ -491,7 +572,7 @@ def _evaluate(config, workdir, state, q, y, scales, labelset, dataset, rows,
   }
   if config.task == "swissroll":
     summary.update(_swissroll_report(config, dataset, labelset, scales))
-  (workdir / _SUMMARY).write_text(json.dumps(summary, indent=2))
+  _write_text(workdir / _SUMMARY, json.dumps(summary, indent=2))
   return summary
 
 
@@ -553,8 +634,10 @@ def main(argv):
       flags.FLAGS["config"].config_filename)
   try:
     summary = train_and_evaluate(_CONFIG.value, workdir)
-  except (CheckpointError, FloatingPointError) as e:  # message says the fix
-    sys.exit(f"jaxconn.train: {type(e).__name__}: {e}")
+  except (CheckpointError, FloatingPointError, query.BundleError, ValueError,
+          KeyError) as e:  # bad input or state: the message names it and the fix
+    msg = e.args[0] if isinstance(e, KeyError) and e.args else e  # KeyError quotes its text
+    sys.exit(f"jaxconn.train: {type(e).__name__}: {msg}")
   json.dump(summary, sys.stdout, indent=2)
   print()
 

@@ -117,6 +117,30 @@ def test_cli_rejects_unknown_names():
     bench.run_task("dual", planner="rrtstar")
 
 
+@pytest.mark.parametrize("args,match", [
+    (["--time-limit", "0"], "--time-limit: must be a finite number > 0, got '0'"),
+    (["--time-limit", "nan"], "--time-limit: must be a finite number > 0, got 'nan'"),
+    (["--time-limit", "soon"], "--time-limit: 'soon' is not a number"),
+    (["--scenes", "-1"], "--scenes: must be a finite number > 0, got '-1'"),
+    (["--scenes", "2.5"], "--scenes: '2.5' is not an integer")])
+def test_cli_rejects_bad_numbers(capsys, args, match):
+  with pytest.raises(SystemExit) as e:
+    bench.main(args)
+  assert e.value.code == 2 and match in capsys.readouterr().err
+
+
+def test_missing_model_and_scene_files_are_bench_errors(tmp_path):
+  # A missing foo.bundle is not trained into (training writes <dir>/model.bundle).
+  with pytest.raises(bench.BenchError, match=r"no model bundle at .*foo.bundle: pass an existing"):
+    bench.ensure_model("dual", str(tmp_path / "foo.bundle"), None)
+  bad = tmp_path / "model.bundle"
+  bad.write_bytes(b"not a bundle")
+  with pytest.raises(bench.BenchError, match=r"model.bundle is not a jaxconn model bundle"):
+    bench.ensure_model("dual", str(tmp_path), None)
+  with pytest.raises(bench.BenchError, match=r"python -m jaxconn.scenes --task dual"):
+    bench.load_scenes("dual", str(tmp_path / "none"))
+
+
 # ------------------------------------------------------------ real tasks ---
 
 

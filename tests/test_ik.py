@@ -60,6 +60,17 @@ def test_distinct_mask_hand_computed():
   np.testing.assert_array_equal(ik.distinct_mask(qs, valid, max_keep=1), [True, False, False, False, False])
 
 
+def test_solve_batch_checks_concrete_poses():
+  task = tasks.get_task("fixed_orientation")
+  key = jax.random.PRNGKey(0)
+  with pytest.raises(ValueError, match="NaN"):
+    ik.solve_batch(task, key, np.full((2, 3), np.nan), np.tile(np.eye(3), (2, 1, 1)))
+  with pytest.raises(ValueError, match="proper rotation"):
+    ik.solve_batch(task, key, np.zeros((1, 3)), -np.eye(3)[None])
+  with pytest.raises(ValueError, match="takes P poses"):
+    ik.solve_batch(task, key, np.zeros(3), np.eye(3))
+
+
 def test_check_pose_errors():
   with pytest.raises(ValueError, match="NaN"):
     ik.check_pose(np.full(3, np.nan), np.eye(3))

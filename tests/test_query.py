@@ -160,6 +160,20 @@ def test_bundle_shape_mismatch(bundle, tmp_path):
     jaxconn.FeatureModel(header, variables)
 
 
+def test_nan_bundle_and_unbroadcastable_distance(bundle, fm, tmp_path):
+  _, variables = bundle
+  bad = jax.tree_util.tree_map(np.array, variables)
+  bad["params"]["encoder"]["dense_1"]["kernel"][0, 0] = np.nan
+  path = query.save_bundle(tmp_path / "nan.bundle", bad, task="toy", n=N_DOF,
+                           model=dict(hidden=(32, 32, 32), feature_dim=8, proj_hidden=8, proj_dim=3))
+  with pytest.raises(query.BundleError, match=rf"{path}.*dense_1.*NaN or inf"):
+    jaxconn.FeatureModel.load(path)
+  with pytest.raises(ValueError, match=r"batch shapes \(3,\) and \(4,\) do not broadcast"):
+    fm.distance(_q(3), _q(4))
+  with pytest.raises(ValueError, match="qb contains NaN"):
+    fm.distance(_q(3), np.full((3, N_DOF), np.nan))
+
+
 def test_paper_sized_bundle(tmp_path):
   """The dual_fixed model exports to about 600 KB, as in the paper."""
   cfg = config_utils.load_config("dual_fixed.py").model.to_dict()

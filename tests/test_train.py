@@ -149,15 +149,67 @@ def test_nan_is_caught(tmp_path):
     _run(tmp_path, _config(epochs=1), dataset=bad)
 
 
+@pytest.mark.parametrize("key,value,match", [
+    ("batch_size", 0, "config.train.batch_size must be a positive integer, got 0"),
+    ("log_every", 0, "config.train.log_every must be a positive integer"),
+    ("checkpoint_every", -2, "config.train.checkpoint_every must be a positive integer"),
+    ("epochs", 0, "config.train.epochs must be a positive integer"),
+    ("lr", float("nan"), "config.train.lr must be a finite number > 0, got nan"),
+    ("tau", 0.0, "config.train.tau must be a finite number > 0"),
+    ("sigma", -0.1, "config.train.sigma must be a finite number >= 0")])
+def test_bad_train_values_fail_before_any_work(tmp_path, key, value, match):
+  with pytest.raises(ValueError, match=match):
+    _run(tmp_path / "run", _config(**{key: value}))
+  assert not (tmp_path / "run").exists()  # nothing written, no dataset or labels built
+
+
+def test_resume_past_epochs_and_torn_metrics(tmp_path):
+  _run(tmp_path, _config(epochs=4))
+  with pytest.raises(train.CheckpointError, match=r"epoch 4, past config.train.epochs=2.*epochs=4"):
+    _run(tmp_path, _config(epochs=2))
+  # A kill while a metrics row was appended leaves a torn last line: dropped on resume.
+  metrics = tmp_path / "metrics.jsonl"
+  metrics.write_text(metrics.read_text() + '{"epoch": 5, "lo')
+  summary = _run(tmp_path, _config(epochs=5))
+  rows = [json.loads(l) for l in metrics.read_text().splitlines()]
+  assert [r["epoch"] for r in rows] == [1, 2, 3, 4, 5] and summary["epochs_run"] == 1
+  # A bad line before the last is not a kill: an error naming the file and line.
+  metrics.write_text("garbage\n" + metrics.read_text())
+  with pytest.raises(train.CheckpointError, match=r"metrics.jsonl line 1 is not JSON"):
+    _run(tmp_path, _config(epochs=6))
+
+
+def test_nan_parameters_are_never_written(tmp_path, monkeypatch):
+  """A step that leaves NaN weights (the loss of a logged epoch may still be finite) stops
+  before the checkpoint: no checkpoint or bundle holds NaN."""
+  real = train._cached_train_step
+
+  def poisoning(*args, **kw):
+    step = real(*args, **kw)
+    def run(state, data, perm, epoch, i):
+      state, m = step(state, data, perm, epoch, i)
+      if epoch == 1:
+        state = state.replace(params=jax.tree_util.tree_map(lambda x: x * jnp.nan, state.params))
+      return state, m
+    return run
+
+  monkeypatch.setattr(train, "_cached_train_step", poisoning)
+  with pytest.raises(FloatingPointError, match=r"hold NaN or inf at the epoch-2 checkpoint"):
+    _run(tmp_path, _config(log_every=100))
+  assert sorted(p.name for p in (tmp_path / "checkpoints").iterdir() if p.name.isdigit()) == []
+  assert not (tmp_path / query.BUNDLE_NAME).exists()
+
+
 def test_default_stages_swissroll_path(tmp_path, monkeypatch, capsys):
   """Without injections the run calls jaxconn.swissroll and jaxconn.labels
   (stand-ins here: the real ones are tested in their own files)."""
   import jaxconn  # pylint: disable=g-import-not-at-top
-  seen = {}
+  seen = {"defaults": {"n_epochs": 50}}
 
   def compute_labels(x, cfg, *, cache_dir=None, progress=True, seed=0):
     seen.update(cfg=cfg, cache_dir=cache_dir, n=len(x))
-    return types.SimpleNamespace(labels=LABELS, scales=((5, 0.1), (50, 0.1)))
+    resolved = {"n_neighbors": (5, 50), "min_dist": (0.1,), "n_jobs": 2, **seen["defaults"]}
+    return types.SimpleNamespace(labels=LABELS, scales=((5, 0.1), (50, 0.1)), config=resolved)
 
   fake_labels = types.SimpleNamespace(compute_labels=compute_labels)
   fake_swissroll = types.SimpleNamespace(
@@ -178,6 +230,18 @@ def test_default_stages_swissroll_path(tmp_path, monkeypatch, capsys):
   assert summary["ari_vs_components"] == [0.5, 1.0]
   assert summary["ari_coarse_mean"] == 1.0
   assert "(50, 0.1): ARI 1.000  (coarse)" in capsys.readouterr().out
+  # The resolved label settings are recorded; a resume on labels made otherwise is refused
+  # (a changed default), one that only changes n_jobs is not.
+  stored = json.loads((tmp_path / "run" / "labels_config.json").read_text())
+  assert stored == {"n_neighbors": [5, 50], "min_dist": [0.1], "n_jobs": 2, "n_epochs": 50}
+  config.train.epochs = 3
+  seen["defaults"] = {"n_epochs": 50, "n_jobs": 1}
+  assert train.train_and_evaluate(config, tmp_path / "run", progress=False)["epochs_run"] == 1
+  seen["defaults"] = {"n_epochs": 200}
+  config.train.epochs = 4
+  with pytest.raises(train.CheckpointError, match=r"labels made with other settings \(differs in "
+                     r"\['n_epochs'\].*--config.labels"):
+    train.train_and_evaluate(config, tmp_path / "run", progress=False)
 
 
 def test_augment_stays_in_null_space():
