@@ -18,6 +18,19 @@ else
   export PYTHONPATH="$PWD"
 fi
 export PYTHONUNBUFFERED=1 TF_CPP_MIN_LOG_LEVEL=2
+# Every module the stages import, before any stage runs: a wheel missing from .whl/ fails here
+# in seconds, naming the module (session 22's first machine lacked ml_collections).
+python3 -c "
+import importlib, sys
+missing = []
+for m in ('ml_collections', 'mujoco', 'mujoco.mjx', 'umap', 'hdbscan', 'pynndescent', 'flax', 'optax',
+          'orbax.checkpoint', 'matplotlib', 'tqdm', 'jaxconn.train', 'jaxconn.bench'):
+  try:
+    importlib.import_module(m)
+  except Exception as e:  # noqa: BLE001
+    missing.append(f'{m} ({type(e).__name__}: {e})')
+sys.exit('gpu_suite: cannot import ' + '; '.join(missing) + ': carry its wheel in .whl/' if missing else 0)
+" || exit 1
 # Models packed by an earlier call (tar -xzf gpu_suite.tgz, then carry its models/ folder as
 # .gpu_models): restored into /tmp/runs so that plan / latent / allpairs need no new training.
 if [ -d .gpu_models ]; then mkdir -p /tmp/runs && cp -rn .gpu_models/. /tmp/runs/ && ls /tmp/runs; fi
