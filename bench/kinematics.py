@@ -319,15 +319,27 @@ def ik_reachable(task, key, num: int, restarts: int = 64, max_iters: int = 200) 
             "target": 0.99}
   pos, mat = jax.vmap(task.object_pose)(jnp.asarray(q_ref))
   t0 = time.perf_counter()
-  _, keep, err = ik_lib.solve_batch(task, jax.random.fold_in(key, 1), pos, mat,
-                                    restarts=restarts, max_iters=max_iters)
+  qs, keep, err = ik_lib.solve_batch(task, jax.random.fold_in(key, 1), pos, mat,
+                                     restarts=restarts, max_iters=max_iters)
   keep, err = np.asarray(keep), np.asarray(err)
   failed = np.flatnonzero(~keep.any(-1))
+  why = []  # per unsolved pose: how its seeds ended (pose converged, then which check failed)
+  for p in failed:
+    q = jnp.asarray(qs[p])
+    conv = err[p] < 1e-4
+    limits = np.asarray(jnp.all((q >= task.lower) & (q <= task.upper), -1))
+    free = np.asarray(jax.vmap(task.min_distance)(q)) > 0
+    cres = ((np.asarray(jax.vmap(lambda x: jnp.linalg.norm(task.residual(x)))(q)) < 1e-4)
+            & np.asarray(jax.vmap(task.side_ok)(q)))
+    why.append({"pose_converged": int(conv.sum()), "and_within_limits": int((conv & limits).sum()),
+                "and_constraint": int((conv & limits & cres).sum()),
+                "and_collision_free": int((conv & limits & cres & free).sum())})
   return {"poses": int(len(q_ref)), "uniform_q_drawn": drawn, "restarts": restarts,
           "max_iters": max_iters, "success_fraction": float(keep.any(-1).mean()),
           "mean_solutions": float(keep.sum(-1).mean()),
           "failed_poses": failed.tolist(),
           "failed_best_pose_error": [float(np.min(err[i])) for i in failed],
+          "failed_seeds": why,
           "seconds_incl_compile": time.perf_counter() - t0, "target": 0.99}
 
 
@@ -338,15 +350,23 @@ def ik_markdown(reach: dict[str, dict]) -> list[str]:
            "`ik.solve_batch` from random seeds; solved = at least one distinct valid solution "
            "(limits, side check, collision-free, pose error < 1e-4, constraint < 1e-4). "
            "Target >= 99%.", "",
+           "Unsolved poses: the best pose error over the seeds, and how many seeds converged on "
+           "the pose / were also within limits / met the constraint and side check / were also "
+           "collision-free.",
+           "",
            "| task | poses (uniform q drawn) | restarts | iterations | solved | mean solutions "
-           "| unsolved: best pose error | s (incl. compile) |",
+           "| unsolved: best pose error; seeds | s (incl. compile) |",
            "|---|---|---|---|---|---|---|---|"]
   for name, r in reach.items():
     if not r["poses"]:
       lines.append(f"| {name} | 0 ({r.get('uniform_q_drawn', 0):,}) | {r['restarts']} | "
                    f"{r['max_iters']} | no valid q found | | | |")
       continue
-    worst = ", ".join(f"{e:.1e}" for e in r.get("failed_best_pose_error", [])[:5])
+    worst = ", ".join(
+        f"{e:.1e}" + (f" ({w['pose_converged']}/{w['and_within_limits']}/{w['and_constraint']}/"
+                      f"{w['and_collision_free']})" if w else "")
+        for e, w in zip(r.get("failed_best_pose_error", [])[:5],
+                        (r.get("failed_seeds") or [None] * 5)[:5]))
     drawn = f" ({r['uniform_q_drawn']:,})" if "uniform_q_drawn" in r else ""
     lines.append(f"| {name} | {r['poses']}{drawn} | {r['restarts']} | {r['max_iters']} | "
                  f"{r['success_fraction']:.1%} | {r['mean_solutions']:.1f} | {worst} | "
