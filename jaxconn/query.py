@@ -132,6 +132,13 @@ def read_bundle(path: str | os.PathLike, *, kind: str = "jaxconn-bundle",
   return header, flax.serialization.msgpack_restore(payload)
 
 
+def nonfinite_leaves(tree: Any) -> list[str]:
+  """Paths (``jax.tree_util.keystr``) of the leaves of ``tree`` holding NaN or inf."""
+  return [jax.tree_util.keystr(k) for k, v in
+          jax.tree_util.tree_leaves_with_path(jax.device_get(tree))
+          if not np.all(np.isfinite(np.asarray(v)))]
+
+
 def restore_variables(expected: Any, variables: Mapping[str, Any]) -> dict:
   """A bundle's {'params', 'norm'} checked against the module's ``eval_shape``d init."""
   expected = {"params": expected["params"], "norm": expected["norm"]}
@@ -146,8 +153,7 @@ def restore_variables(expected: Any, variables: Mapping[str, Any]) -> dict:
   if bad:
     raise BundleError(
         f"bundle parameter shapes do not match its header: {bad}")
-  nonfinite = [jax.tree_util.keystr(k) for k, v in jax.tree_util.tree_leaves_with_path(variables)
-               if not np.all(np.isfinite(np.asarray(v)))]
+  nonfinite = nonfinite_leaves(variables)
   if nonfinite:
     raise BundleError(f"bundle parameters {nonfinite[:3]} hold NaN or inf (a diverged "
                       "training run); retrain with a lower config.train.lr")

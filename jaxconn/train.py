@@ -231,9 +231,7 @@ def check_train_config(tc: ml_collections.ConfigDict) -> None:
 def _require_finite(params, what: str, workdir: pathlib.Path) -> None:
   """Refuses to store parameters holding NaN / inf (a checkpoint or bundle that would embed
   every configuration to NaN)."""
-  bad = [jax.tree_util.keystr(path) for path, leaf in
-         jax.tree_util.tree_leaves_with_path(jax.device_get(params))
-         if not np.all(np.isfinite(np.asarray(leaf)))]
+  bad = query.nonfinite_leaves(params)
   if bad:
     raise FloatingPointError(
         f"the parameters {', '.join(bad[:3])} hold NaN or inf at {what} (workdir {workdir}); "
