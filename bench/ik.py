@@ -23,7 +23,7 @@ import jax
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 # pylint: disable=g-import-not-at-top,wrong-import-position
-from kinematics import _gpu_names, _versions, ik_markdown, ik_reachable
+from kinematics import _gpu_names, _versions, ik_markdown, ik_reachable, reachable_poses
 from train import environment, load_note, write_results
 
 from jaxconn import tasks as tasks_lib
@@ -37,6 +37,9 @@ def main(argv=None):
   parser.add_argument("--poses", type=int, default=100, help="reachable poses per task")
   parser.add_argument("--restarts", type=int, default=64, help="IK seeds per pose")
   parser.add_argument("--iters", type=int, default=200, help="LM iterations per seed")
+  parser.add_argument("--repair-iters", default="0,40",
+                      help="comma-separated ik.repair step counts, each run on the same poses and "
+                           "seeds (0: no collision repair; default: without and with)")
   parser.add_argument("--seed", type=int, default=0)
   parser.add_argument("--tag", default="", help="suffix of the result files' names")
   parser.add_argument("--no-write", action="store_true")
@@ -46,22 +49,35 @@ def main(argv=None):
     tasks_lib.get_task(n)  # unknown names fail before any work
   if args.poses < 1 or args.restarts < 1 or args.iters < 1:
     parser.error("--poses, --restarts and --iters must be positive")
+  try:
+    repairs = [int(x) for x in args.repair_iters.split(",") if x.strip()]
+  except ValueError:
+    parser.error(f"--repair-iters takes comma-separated integers, got {args.repair_iters!r}")
+  if not repairs or min(repairs) < 0:
+    parser.error("--repair-iters needs at least one count, each >= 0")
 
   platform = jax.devices()[0].platform
   platform = "gpu" if platform in ("gpu", "cuda", "rocm") else platform
   env = environment()
   env.update(platform=platform, versions=_versions(), gpus=_gpu_names())
   result = {"benchmark": "ik_reachable", "poses": args.poses, "restarts": args.restarts,
-            "max_iters": args.iters, "seed": args.seed, "tasks": {}}
+            "max_iters": args.iters, "repair_iters": repairs, "seed": args.seed, "tasks": {}}
   t_start = time.perf_counter()
-  for i, name in enumerate(names):
+  for name in names:
     task = tasks_lib.get_task(name)
-    key = jax.random.fold_in(jax.random.PRNGKey(args.seed), i)
-    r = ik_reachable(task, key, args.poses, restarts=args.restarts, max_iters=args.iters)
-    result["tasks"][name] = r
-    solved = f"{r['success_fraction']:.1%} solved" if r["poses"] else "no valid q found"
-    print(f"[ik] {name:18s} {r['poses']} poses ({r['uniform_q_drawn']:,} uniform q drawn), "
-          f"{solved}, {r['seconds_incl_compile']:.1f} s", flush=True)
+    # the task's key as in earlier versions (one setting per task), so the poses are the same
+    key = jax.random.fold_in(jax.random.PRNGKey(args.seed), tasks_lib.list_tasks().index(name))
+    q_ref, drawn = reachable_poses(task, key, args.poses)
+    rows = []
+    for rep in repairs:
+      r = ik_reachable(task, key, args.poses, restarts=args.restarts, max_iters=args.iters,
+                       repair_iters=rep, q_ref=q_ref)
+      r["uniform_q_drawn"] = drawn
+      rows.append(r)
+      solved = f"{r['success_fraction']:.1%} solved" if r["poses"] else "no valid q found"
+      print(f"[ik] {name:18s} repair {rep:3d}: {r['poses']} poses ({drawn:,} uniform q drawn), "
+            f"{solved}, {r['seconds_incl_compile']:.1f} s", flush=True)
+    result["tasks"][name] = rows
   result["total_s"] = time.perf_counter() - t_start
   result["environment"] = env
   cmd = " ".join(["python", "bench/ik.py", *(sys.argv[1:] if argv is None else argv)])

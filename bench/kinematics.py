@@ -64,6 +64,7 @@ PROJECT_ITERS = 50               # Task.project's default
 ACCURACY_CONFIGS = 1000
 COLLISION_CONFIGS = 10_000
 IK_REACH_POSES = {"cpu": 100, "gpu": 2000, "quick": 16}   # poses of random valid q
+IK_REPAIR_ITERS = 40   # ik.repair steps for converged but colliding seeds in the reachable-pose check
 
 # Batch sizes (configurations; IK: poses, each with IK_RESTARTS seeds).
 BATCHES = {
@@ -310,17 +311,25 @@ def reachable_poses(task, key, num: int, max_draws: int = 64) -> tuple[np.ndarra
   return np.concatenate(found)[:num], drawn
 
 
-def ik_reachable(task, key, num: int, restarts: int = 64, max_iters: int = 200) -> dict:
-  """IK success on poses of random valid configurations (the >= 99% target of issue 2)."""
-  q_ref, drawn = reachable_poses(task, key, num)
+def ik_reachable(task, key, num: int, restarts: int = 64, max_iters: int = 200,
+                 repair_iters: int = 0, q_ref: np.ndarray | None = None) -> dict:
+  """IK success on poses of random valid configurations (the >= 99% target of issue 2).
+
+  ``repair_iters``: `ik.repair` steps for converged but colliding seeds (0: none). ``q_ref``:
+  the valid configurations to take the poses from (default: drawn here with `key`), so that
+  several settings can be compared on the same poses and seeds."""
+  drawn = None
+  if q_ref is None:
+    q_ref, drawn = reachable_poses(task, key, num)
   if not len(q_ref):
     return {"poses": 0, "uniform_q_drawn": drawn, "restarts": restarts, "max_iters": max_iters,
-            "success_fraction": None, "mean_solutions": None, "seconds_incl_compile": 0.0,
-            "target": 0.99}
+            "repair_iters": repair_iters, "success_fraction": None, "mean_solutions": None,
+            "seconds_incl_compile": 0.0, "target": 0.99}
   pos, mat = jax.vmap(task.object_pose)(jnp.asarray(q_ref))
   t0 = time.perf_counter()
   qs, keep, err = ik_lib.solve_batch(task, jax.random.fold_in(key, 1), pos, mat,
-                                     restarts=restarts, max_iters=max_iters)
+                                     restarts=restarts, max_iters=max_iters,
+                                     repair_iters=repair_iters)
   keep, err = np.asarray(keep), np.asarray(err)
   failed = np.flatnonzero(~keep.any(-1))
   why = []  # per unsolved pose: how its seeds ended (pose converged, then which check failed)
@@ -335,7 +344,8 @@ def ik_reachable(task, key, num: int, restarts: int = 64, max_iters: int = 200) 
                 "and_constraint": int((conv & limits & cres).sum()),
                 "and_collision_free": int((conv & limits & cres & free).sum())})
   return {"poses": int(len(q_ref)), "uniform_q_drawn": drawn, "restarts": restarts,
-          "max_iters": max_iters, "success_fraction": float(keep.any(-1).mean()),
+          "max_iters": max_iters, "repair_iters": repair_iters,
+          "success_fraction": float(keep.any(-1).mean()),
           "mean_solutions": float(keep.sum(-1).mean()),
           "failed_poses": failed.tolist(),
           "failed_best_pose_error": [float(np.min(err[i])) for i in failed],
@@ -349,26 +359,29 @@ def ik_markdown(reach: dict[str, dict]) -> list[str]:
            "Object poses of random valid (projected, collision-free) configurations, "
            "`ik.solve_batch` from random seeds; solved = at least one distinct valid solution "
            "(limits, side check, collision-free, pose error < 1e-4, constraint < 1e-4). "
-           "Target >= 99%.", "",
+           "Target >= 99%. Repair: `ik.repair` steps for seeds that reached the pose but "
+           "collide (0: none; moves along the self-motion null space away from contact).", "",
            "Unsolved poses: the best pose error over the seeds, and how many seeds converged on "
            "the pose / were also within limits / met the constraint and side check / were also "
            "collision-free.",
            "",
-           "| task | poses (uniform q drawn) | restarts | iterations | solved | mean solutions "
-           "| unsolved: best pose error; seeds | s (incl. compile) |",
-           "|---|---|---|---|---|---|---|---|"]
-  for name, r in reach.items():
+           "| task | poses (uniform q drawn) | restarts | iterations | repair | solved "
+           "| mean solutions | unsolved: best pose error; seeds | s (incl. compile) |",
+           "|---|---|---|---|---|---|---|---|---|"]
+  rows = [(name, r) for name, rs in reach.items() for r in (rs if isinstance(rs, list) else [rs])]
+  for name, r in rows:
+    rep = r.get("repair_iters", 0)
     if not r["poses"]:
-      lines.append(f"| {name} | 0 ({r.get('uniform_q_drawn', 0):,}) | {r['restarts']} | "
-                   f"{r['max_iters']} | no valid q found | | | |")
+      lines.append(f"| {name} | 0 ({r.get('uniform_q_drawn') or 0:,}) | {r['restarts']} | "
+                   f"{r['max_iters']} | {rep} | no valid q found | | | |")
       continue
     worst = ", ".join(
         f"{e:.1e}" + (f" ({w['pose_converged']}/{w['and_within_limits']}/{w['and_constraint']}/"
                       f"{w['and_collision_free']})" if w else "")
         for e, w in zip(r.get("failed_best_pose_error", [])[:5],
                         (r.get("failed_seeds") or [None] * 5)[:5]))
-    drawn = f" ({r['uniform_q_drawn']:,})" if "uniform_q_drawn" in r else ""
-    lines.append(f"| {name} | {r['poses']}{drawn} | {r['restarts']} | {r['max_iters']} | "
+    drawn = f" ({r['uniform_q_drawn']:,})" if r.get("uniform_q_drawn") else ""
+    lines.append(f"| {name} | {r['poses']}{drawn} | {r['restarts']} | {r['max_iters']} | {rep} | "
                  f"{r['success_fraction']:.1%} | {r['mean_solutions']:.1f} | {worst} | "
                  f"{r['seconds_incl_compile']:.1f} |")
   return lines
@@ -719,7 +732,8 @@ def main():
         "false free beyond margin")
     ops = bench_jax_ops(task, batches, ceil, key, log)
     reach = ik_reachable(task, jax.random.fold_in(key, 11),
-                         IK_REACH_POSES[platform if not args.quick else "quick"])
+                         IK_REACH_POSES[platform if not args.quick else "quick"],
+                         repair_iters=IK_REPAIR_ITERS)
     log(f"  {name:18s} ik on {reach['poses']} reachable poses, {reach['restarts']} restarts: "
         + (f"{reach['success_fraction']:.1%} solved" if reach["poses"] else "no valid q found"))
     result["tasks"][name] = {

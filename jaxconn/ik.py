@@ -4,6 +4,11 @@ Given the object's world pose, every arm's tool target follows from the grasp (s
 `Task.tool_targets`), and all arms are solved jointly (their residuals are independent
 blocks). `solve` handles one seed; `solve_pose` adds restarts and picks distinct valid
 solutions; vmap over poses at the caller (see `solve_batch`).
+
+Redundant arms (7-DoF Panda, 8-DoF Tocabi) reach a held-object pose on a self-motion
+manifold, and a seed can converge on a colliding part of it although free parts exist.
+`repair` (``repair_iters > 0``) moves such a seed along the null space of the tool-pose
+Jacobian, down the gradient of a clearance penalty, while holding the pose.
 """
 
 from __future__ import annotations
@@ -41,6 +46,40 @@ def solve(task, target_pos, target_mat, q0, *, max_iters: int = 100, tol: float 
   return q, jnp.where(jnp.isfinite(e), e, jnp.inf)
 
 
+def repair(task, q, target_pos, target_mat, boxes=None, active=None, *, iters: int = 40,
+           margin: float = 0.0, clearance: float = 0.01, step: float = 0.05, damping: float = 1e-4,
+           tol: float = 1e-5, max_iters: int = 50):
+  """Self-motion collision repair of one IK solution q (n,) -> q (n,), |e| of the pose error.
+
+  Penalty ``P(q) = sum_i max(0, margin + clearance - d_i(q))^2`` over every checked pair's
+  signed distance d_i (`Task.distances`, with the scene boxes). Each of `iters` steps moves
+  along ``-(I - J^+ J) grad P`` (J: the tool-pose Jacobian, so the move is a self-motion to
+  first order), scaled to an inf-norm of ``step (1 - k / iters)`` (a shrinking step, so the
+  iterate settles instead of oscillating about the clearance boundary), together with one DLS
+  step back onto the pose, clamped to the joint limits. A final `solve` re-converges the pose
+  to `tol`. Where P is zero (nothing within `clearance` of `margin`) q does not move.
+  """
+  lower = jnp.asarray(task.lower, q.dtype)
+  upper = jnp.asarray(task.upper, q.dtype)
+  bar = margin + clearance
+
+  def penalty(x):
+    d = task.distances(x, boxes, active)
+    return jnp.sum(jnp.square(jnp.maximum(bar - d, 0.0)))
+
+  def body(k, x):
+    g = jax.grad(penalty)(x)
+    f, jac = task.ik_residual_and_jacobian(x, target_pos, target_mat)
+    g_null = g - cons.dls_step(jnp.matmul(jac, g, precision=cons.HI), jac, damping)
+    size = jnp.max(jnp.abs(g_null))
+    scale = step * (1.0 - k / iters) / jnp.maximum(size, 1e-12)
+    move = jnp.where(size > 1e-9, scale, 0.0) * g_null
+    return jnp.clip(x - move - cons.dls_step(f, jac, damping), lower, upper)
+
+  q = jax.lax.fori_loop(0, iters, body, q)
+  return solve(task, target_pos, target_mat, q, max_iters=max_iters, tol=tol)
+
+
 def distinct_mask(qs: jax.Array, valid: jax.Array, min_dist: float = 0.01, max_keep: int | None = None):
   """Greedy first-come selection of valid rows pairwise > `min_dist` apart (2-norm). (R,n)->(R,)."""
   r = qs.shape[0]
@@ -58,7 +97,7 @@ def distinct_mask(qs: jax.Array, valid: jax.Array, min_dist: float = 0.01, max_k
 def solve_pose(task, key, obj_pos, obj_mat, *, restarts: int = 64, max_keep: int | None = None,
                boxes=None, active=None, tol: float = 1e-5, accept_tol: float = 1e-4,
                constraint_tol: float = 1e-4, max_iters: int = 100, min_dist: float = 0.01,
-               margin: float = 0.0):
+               margin: float = 0.0, repair_iters: int = 0):
   """IK for one object pose from `restarts` random seeds.
 
   Each seed iterates until its tool-pose error is below `tol` (or `max_iters`); a result
@@ -67,17 +106,30 @@ def solve_pose(task, key, obj_pos, obj_mat, *, restarts: int = 64, max_keep: int
 
   -> q (R, n), keep (R,) distinct valid solutions (limits, side check, collision-free in
   the given scene boxes, constraint residual < constraint_tol), err (R,) pose errors.
-  Measured on poses of random valid configurations (bench/kinematics.py, `ik_reachable`):
-  64 restarts x 200 iterations solve >= 99% of them on the Panda tasks.
+  With ``repair_iters > 0`` every seed that reached the pose (limits, constraint and side
+  check met) but collides is moved by `repair` before the check; seeds that were valid are
+  left exactly as they were. The default 0 keeps the datasets and packaged scene candidates
+  of earlier versions reproducible.
+  Measured on poses of random valid configurations (bench/ik.py, results/ik_cpu.md).
   """
   tp, tm = task.tool_targets(obj_pos, obj_mat)
   seeds = task.random_q(key, (restarts,))
   qs, err = jax.vmap(lambda q0: solve(task, tp, tm, q0, max_iters=max_iters, tol=tol))(seeds)
   if len(task.arm_dofs) > 1:
     qs, err = recombine_arms(task, qs, tp, tm, accept_tol)
-  valid = jax.vmap(lambda q: task.is_valid(q, boxes, active, margin))(qs)
-  cres = jax.vmap(lambda q: jnp.linalg.norm(task.residual(q)))(qs)
-  valid = valid & (err < accept_tol) & (cres < constraint_tol)
+  def checks(qs, err):
+    valid = jax.vmap(lambda q: task.is_valid(q, boxes, active, margin))(qs)
+    cres = jax.vmap(lambda q: jnp.linalg.norm(task.residual(q)))(qs)
+    return valid & (err < accept_tol) & (cres < constraint_tol)
+
+  valid = checks(qs, err)
+  if repair_iters > 0:
+    fixed, fixed_err = jax.vmap(lambda q: repair(task, q, tp, tm, boxes, active, iters=repair_iters,
+                                                 margin=margin, tol=tol))(qs)
+    use = ~valid & (err < accept_tol)
+    qs = jnp.where(use[:, None], fixed, qs)
+    err = jnp.where(use, fixed_err, err)
+    valid = checks(qs, err)
   return qs, distinct_mask(qs, valid, min_dist, max_keep), err
 
 
@@ -107,18 +159,20 @@ def recombine_arms(task, qs, target_pos, target_mat, accept_tol: float = 1e-4):
 
 
 def solve_many(task, key, obj_pos, obj_mat, boxes=None, active=None, *, restarts: int = 64,
-                max_keep: int | None = None, max_iters: int = 100):
+               max_keep: int | None = None, max_iters: int = 100, repair_iters: int = 0):
   """`solve_pose` over P poses: obj_pos (P, 3), obj_mat (P, 3, 3) -> q (P,R,n), keep (P,R), err (P,R)."""
   keys = jax.random.split(key, obj_pos.shape[0])
   return jax.vmap(lambda k, p, m: solve_pose(task, k, p, m, restarts=restarts, max_keep=max_keep,
-                                             boxes=boxes, active=active, max_iters=max_iters))(keys, obj_pos, obj_mat)
+                                             boxes=boxes, active=active, max_iters=max_iters,
+                                             repair_iters=repair_iters))(keys, obj_pos, obj_mat)
 
 
-_solve_many_jit = jax.jit(solve_many, static_argnames=("task", "restarts", "max_keep", "max_iters"))
+_solve_many_jit = jax.jit(solve_many, static_argnames=("task", "restarts", "max_keep", "max_iters",
+                                                       "repair_iters"))
 
 
 def solve_batch(task, key, obj_pos, obj_mat, boxes=None, active=None, *, restarts: int = 64,
-                max_keep: int | None = None, max_iters: int = 100):
+                max_keep: int | None = None, max_iters: int = 100, repair_iters: int = 0):
   """Jitted `solve_many` (task and sizes static). Concrete poses are checked on the host first
   (`check_pose`: shapes, NaN, proper rotations), so a bad pose is an error that names it rather
   than an empty result that looks like an unreachable pose."""
@@ -127,8 +181,10 @@ def solve_batch(task, key, obj_pos, obj_mat, boxes=None, active=None, *, restart
     if np.ndim(obj_pos) != 2:
       raise ValueError(f"solve_batch takes P poses: pos (P, 3), mat (P, 3, 3); got pos "
                        f"{np.shape(obj_pos)} (use solve_pose for one pose)")
+  if repair_iters < 0:
+    raise ValueError(f"repair_iters must be >= 0 (0: no collision repair), got {repair_iters}")
   return _solve_many_jit(task, key, obj_pos, obj_mat, boxes, active, restarts=restarts,
-                         max_keep=max_keep, max_iters=max_iters)
+                         max_keep=max_keep, max_iters=max_iters, repair_iters=repair_iters)
 
 
 def check_pose(obj_pos, obj_mat):

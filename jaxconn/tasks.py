@@ -292,15 +292,20 @@ class Task:
     gpos, gmat = self.geom_poses(q)
     return col.smallest(col.self_distances(self.collision, gpos, gmat))
 
-  def min_distance(self, q: jax.Array, boxes: jax.Array | None = None, active: jax.Array | None = None):
-    """Minimum signed distance over self pairs and against scene boxes (S, 2, 3) with mask (S,)."""
+  def distances(self, q: jax.Array, boxes: jax.Array | None = None, active: jax.Array | None = None):
+    """Signed distances of every checked pair: the self pairs, then (with scene boxes (S, 2, 3)
+    and mask (S,)) every moving primitive against every box (inactive boxes: +inf) -> (P,)."""
     gpos, gmat = self.geom_poses(q)
     d = [col.self_distances(self.collision, gpos, gmat)]
     if boxes is not None:
       if active is None:
         active = jnp.ones(boxes.shape[0], bool)
       d.append(col.scene_distances(self.collision, gpos, gmat, boxes, active).reshape(-1))
-    return col.smallest(jnp.concatenate(d))
+    return jnp.concatenate(d)
+
+  def min_distance(self, q: jax.Array, boxes: jax.Array | None = None, active: jax.Array | None = None):
+    """Minimum signed distance over self pairs and against scene boxes (S, 2, 3) with mask (S,)."""
+    return col.smallest(self.distances(q, boxes, active))
 
   def is_valid(self, q: jax.Array, boxes=None, active=None, margin: float = 0.0) -> jax.Array:
     """Within limits, orientation side check and collision-free with `margin`."""

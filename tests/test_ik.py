@@ -78,3 +78,90 @@ def test_check_pose_errors():
     ik.check_pose(np.zeros(3), 2 * np.eye(3))
   with pytest.raises(ValueError, match="batch shape"):
     ik.check_pose(np.zeros((2, 3)), np.eye(3))
+
+
+def _colliding_elbow_case():
+  """A valid fixed_orientation configuration and an obstacle box beside its elbow.
+
+  The box (6 cm cube) sits on the circle the elbow (link4 origin) sweeps in the arm's
+  self-motion about the shoulder-wrist axis, tangentially off the elbow and just close enough
+  to penetrate the arm by less than 1 cm. The hand is 0.25 m away or more, so the object
+  pose stays reachable and a self-motion clears the box. (A box straight outside the elbow
+  would sit at a stationary point of the self-motion, where the gradient repair has no
+  direction to take.)
+  """
+  task = tasks.get_task("fixed_orientation")
+  qp, ok, _ = jax.jit(jax.vmap(task.project))(task.random_q(jax.random.PRNGKey(7), (64,)))
+  valid = np.asarray(ok & jax.vmap(task.is_valid)(qp))
+  q0 = np.asarray(qp)[valid][0]
+  data = mujoco.MjData(task.model)
+  data.qpos[:] = q0
+  mujoco.mj_kinematics(task.model, data)
+  shoulder, elbow, wrist = (data.xpos[task.model.body(b).id].copy() for b in ("link2", "link4", "link6"))
+  assert np.linalg.norm(elbow - data.site_xpos[task.object_site]) > 0.25
+  axis = (wrist - shoulder) / np.linalg.norm(wrist - shoulder)
+  radial = (elbow - shoulder) - axis * np.dot(elbow - shoulder, axis)
+  tangent = np.cross(axis, radial / np.linalg.norm(radial))
+  for t in np.arange(0.05, 0.3, 0.005):            # move the box in until it touches the arm
+    obstacle = np.array([[elbow + t * tangent, [0.03, 0.03, 0.03]]])
+    d0 = float(task.min_distance(jnp.asarray(q0), *map(jnp.asarray, task.scene_boxes(obstacle))))
+    if -0.01 < d0 < 0:
+      return task, q0, obstacle
+  raise AssertionError("no box position penetrates the arm by less than 1 cm")
+
+
+def test_repair_moves_a_colliding_solution_along_its_self_motion():
+  task, q0, obstacle = _colliding_elbow_case()
+  boxes, active = (jnp.asarray(x) for x in task.scene_boxes(obstacle))
+  checker = check_lib.PathChecker(task, task.mj_model(obstacle))
+  assert checker.collides(q0) > 0                    # MuJoCo C sees the elbow in the box
+  pos, mat = task.object_pose(jnp.asarray(q0))
+  tp, tm = task.tool_targets(pos, mat)
+  q, err = jax.jit(lambda q: ik.repair(task, q, tp, tm, boxes, active, iters=40))(jnp.asarray(q0))
+  q = np.asarray(q)
+  assert float(err) < 1e-4
+  assert np.linalg.norm(q - q0) > 0.05               # it moved ...
+  assert checker.collides(q) == 0                    # ... out of contact (MuJoCo C) ...
+  assert float(task.min_distance(jnp.asarray(q), boxes, active)) > 0
+  assert np.all(q >= task.lower) and np.all(q <= task.upper)
+  data = mujoco.MjData(task.model)                   # ... holding the object pose (MuJoCo C)
+  data.qpos[:] = q
+  mujoco.mj_kinematics(task.model, data)
+  np.testing.assert_allclose(data.site_xpos[task.object_site], np.asarray(pos, np.float64), atol=2e-4)
+  rel = data.site_xmat[task.object_site].reshape(3, 3).T @ np.asarray(mat, np.float64)
+  assert np.abs(rel - np.eye(3)).max() < 4e-4
+  res, side = checker.residual(q)
+  assert np.linalg.norm(res) < 2e-4 and side
+
+
+def test_repair_leaves_clear_configurations_alone():
+  task, q0, _ = _colliding_elbow_case()              # no obstacle: q0 is valid with clearance
+  tp, tm = task.tool_targets(*task.object_pose(jnp.asarray(q0)))
+  assert float(task.min_distance(jnp.asarray(q0))) > 0.01
+  q, _ = ik.repair(task, jnp.asarray(q0), tp, tm, iters=5)
+  np.testing.assert_allclose(np.asarray(q), q0, atol=1e-4)   # only the pose re-solve may touch it
+
+
+def test_solve_pose_with_repair_keeps_valid_seeds_and_adds_solutions():
+  task, q0, obstacle = _colliding_elbow_case()
+  boxes, active = (jnp.asarray(x) for x in task.scene_boxes(obstacle))
+  pos, mat = task.object_pose(jnp.asarray(q0))
+  # min_dist 0: every valid seed is kept, so keep counts the valid seeds (64 seeds: 23 reach
+  # the pose, one of them inside the box)
+  f = jax.jit(lambda rep: ik.solve_pose(task, jax.random.PRNGKey(5), pos, mat, restarts=64,
+                                        boxes=boxes, active=active, max_iters=200, min_dist=0.0,
+                                        repair_iters=rep), static_argnums=0)
+  q_a, keep_a, _ = f(0)
+  q_b, keep_b, _ = f(40)
+  keep_a, keep_b = np.asarray(keep_a), np.asarray(keep_b)
+  # the seeds valid without repair are returned unchanged and stay solutions
+  np.testing.assert_array_equal(np.asarray(q_b)[keep_a], np.asarray(q_a)[keep_a])
+  assert keep_b.sum() > keep_a.sum()                 # the box made some seeds collide; repair frees them
+  checker = check_lib.PathChecker(task, task.mj_model(obstacle))
+  assert all(checker.collides(q) == 0 for q in np.asarray(q_b)[keep_b])
+
+
+def test_solve_batch_rejects_negative_repair_iters():
+  task = tasks.get_task("fixed_orientation")
+  with pytest.raises(ValueError, match="repair_iters"):
+    ik.solve_batch(task, jax.random.PRNGKey(0), np.zeros((1, 3)), np.eye(3)[None], repair_iters=-1)
