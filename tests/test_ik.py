@@ -1,5 +1,7 @@
 """IK: poses of random valid configurations are solved; solutions are distinct, valid, exact."""
 
+import functools
+
 import jax
 import jax.numpy as jnp
 import mujoco
@@ -80,6 +82,7 @@ def test_check_pose_errors():
     ik.check_pose(np.zeros((2, 3)), np.eye(3))
 
 
+@functools.lru_cache(maxsize=None)
 def _colliding_elbow_case():
   """A valid fixed_orientation configuration and an obstacle box beside its elbow.
 
@@ -102,22 +105,24 @@ def _colliding_elbow_case():
   axis = (wrist - shoulder) / np.linalg.norm(wrist - shoulder)
   radial = (elbow - shoulder) - axis * np.dot(elbow - shoulder, axis)
   tangent = np.cross(axis, radial / np.linalg.norm(radial))
+  distance = jax.jit(task.min_distance)
   for t in np.arange(0.05, 0.3, 0.005):            # move the box in until it touches the arm
     obstacle = np.array([[elbow + t * tangent, [0.03, 0.03, 0.03]]])
-    d0 = float(task.min_distance(jnp.asarray(q0), *map(jnp.asarray, task.scene_boxes(obstacle))))
+    d0 = float(distance(jnp.asarray(q0), *map(jnp.asarray, task.scene_boxes(obstacle))))
     if -0.01 < d0 < 0:
       return task, q0, obstacle
   raise AssertionError("no box position penetrates the arm by less than 1 cm")
 
 
-def test_repair_moves_a_colliding_solution_along_its_self_motion():
+def test_repair_moves_a_colliding_solution_along_its_self_motion_and_leaves_clear_ones():
   task, q0, obstacle = _colliding_elbow_case()
-  boxes, active = (jnp.asarray(x) for x in task.scene_boxes(obstacle))
   checker = check_lib.PathChecker(task, task.mj_model(obstacle))
-  assert checker.collides(q0) > 0                    # MuJoCo C sees the elbow in the box
+  assert checker.collides(q0) > 0                    # MuJoCo C sees the arm in the box
   pos, mat = task.object_pose(jnp.asarray(q0))
   tp, tm = task.tool_targets(pos, mat)
-  q, err = jax.jit(lambda q: ik.repair(task, q, tp, tm, boxes, active, iters=40))(jnp.asarray(q0))
+  fix = jax.jit(lambda q, boxes, active: ik.repair(task, q, tp, tm, boxes, active, iters=40))
+  boxes, active = (jnp.asarray(x) for x in task.scene_boxes(obstacle))
+  q, err = fix(jnp.asarray(q0), boxes, active)
   q = np.asarray(q)
   assert float(err) < 1e-4
   assert np.linalg.norm(q - q0) > 0.05               # it moved ...
@@ -132,14 +137,12 @@ def test_repair_moves_a_colliding_solution_along_its_self_motion():
   assert np.abs(rel - np.eye(3)).max() < 4e-4
   res, side = checker.residual(q)
   assert np.linalg.norm(res) < 2e-4 and side
-
-
-def test_repair_leaves_clear_configurations_alone():
-  task, q0, _ = _colliding_elbow_case()              # no obstacle: q0 is valid with clearance
-  tp, tm = task.tool_targets(*task.object_pose(jnp.asarray(q0)))
-  assert float(task.min_distance(jnp.asarray(q0))) > 0.01
-  q, _ = ik.repair(task, jnp.asarray(q0), tp, tm, iters=5)
-  np.testing.assert_allclose(np.asarray(q), q0, atol=1e-4)   # only the pose re-solve may touch it
+  # Without the box q0 has more than the 1 cm clearance: the penalty is zero and q0 stays
+  # (up to the final pose re-solve).
+  boxes, active = (jnp.asarray(x) for x in task.scene_boxes(None))
+  assert float(task.min_distance(jnp.asarray(q0), boxes, active)) > 0.01
+  q, _ = fix(jnp.asarray(q0), boxes, active)
+  np.testing.assert_allclose(np.asarray(q), q0, atol=1e-4)
 
 
 def test_solve_pose_with_repair_keeps_valid_seeds_and_adds_solutions():
