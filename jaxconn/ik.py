@@ -97,7 +97,7 @@ def distinct_mask(qs: jax.Array, valid: jax.Array, min_dist: float = 0.01, max_k
 def solve_pose(task, key, obj_pos, obj_mat, *, restarts: int = 64, max_keep: int | None = None,
                boxes=None, active=None, tol: float = 1e-5, accept_tol: float = 1e-4,
                constraint_tol: float = 1e-4, max_iters: int = 100, min_dist: float = 0.01,
-               margin: float = 0.0, repair_iters: int = 0):
+               margin: float = 0.0, repair_iters: int = 0, repair_seeds: int = 8):
   """IK for one object pose from `restarts` random seeds.
 
   Each seed iterates until its tool-pose error is below `tol` (or `max_iters`); a result
@@ -106,8 +106,9 @@ def solve_pose(task, key, obj_pos, obj_mat, *, restarts: int = 64, max_keep: int
 
   -> q (R, n), keep (R,) distinct valid solutions (limits, side check, collision-free in
   the given scene boxes, constraint residual < constraint_tol), err (R,) pose errors.
-  With ``repair_iters > 0`` every seed that reached the pose (limits, constraint and side
-  check met) but collides is moved by `repair` before the check; seeds that were valid are
+  With ``repair_iters > 0`` up to `repair_seeds` seeds that reached the pose but are not
+  valid (they collide) are moved by `repair` before the check (the first ones in seed order;
+  repairing only these keeps the cost near that of the plain solve); seeds that were valid are
   left exactly as they were. The default 0 keeps the datasets and packaged scene candidates
   of earlier versions reproducible.
   Measured on poses of random valid configurations (bench/ik.py, results/ik_cpu.md).
@@ -124,11 +125,17 @@ def solve_pose(task, key, obj_pos, obj_mat, *, restarts: int = 64, max_keep: int
 
   valid = checks(qs, err)
   if repair_iters > 0:
-    fixed, fixed_err = jax.vmap(lambda q: repair(task, q, tp, tm, boxes, active, iters=repair_iters,
-                                                 margin=margin, tol=tol))(qs)
+    # repair only the first `repair_seeds` converged-but-invalid seeds (vmap would pay for all)
     use = ~valid & (err < accept_tol)
-    qs = jnp.where(use[:, None], fixed, qs)
-    err = jnp.where(use, fixed_err, err)
+    k = min(repair_seeds, qs.shape[0])
+    idx = jax.lax.top_k(use.astype(jnp.int32), k)[1]   # ties: lower index first
+    fixed, fixed_err = jax.vmap(lambda q: repair(task, q, tp, tm, boxes, active, iters=repair_iters,
+                                                 margin=margin, tol=tol))(qs[idx])
+    # back to seed order by gathers (a scatter here hung XLA:CPU at 20 poses x 64 seeds)
+    hit = idx[None, :] == jnp.arange(qs.shape[0])[:, None]          # (R, k)
+    which, moved = jnp.argmax(hit, axis=1), use & jnp.any(hit, axis=1)
+    qs = jnp.where(moved[:, None], fixed[which], qs)
+    err = jnp.where(moved, fixed_err[which], err)
     valid = checks(qs, err)
   return qs, distinct_mask(qs, valid, min_dist, max_keep), err
 
@@ -159,32 +166,56 @@ def recombine_arms(task, qs, target_pos, target_mat, accept_tol: float = 1e-4):
 
 
 def solve_many(task, key, obj_pos, obj_mat, boxes=None, active=None, *, restarts: int = 64,
-               max_keep: int | None = None, max_iters: int = 100, repair_iters: int = 0):
+               max_keep: int | None = None, max_iters: int = 100, repair_iters: int = 0,
+               repair_seeds: int = 8):
   """`solve_pose` over P poses: obj_pos (P, 3), obj_mat (P, 3, 3) -> q (P,R,n), keep (P,R), err (P,R)."""
   keys = jax.random.split(key, obj_pos.shape[0])
   return jax.vmap(lambda k, p, m: solve_pose(task, k, p, m, restarts=restarts, max_keep=max_keep,
                                              boxes=boxes, active=active, max_iters=max_iters,
-                                             repair_iters=repair_iters))(keys, obj_pos, obj_mat)
+                                             repair_iters=repair_iters,
+                                             repair_seeds=repair_seeds))(keys, obj_pos, obj_mat)
 
 
-_solve_many_jit = jax.jit(solve_many, static_argnames=("task", "restarts", "max_keep", "max_iters",
-                                                       "repair_iters"))
+_STATIC = ("task", "restarts", "max_keep", "max_iters", "repair_iters", "repair_seeds")
+_solve_many_jit = jax.jit(solve_many, static_argnames=_STATIC)
+_solve_pose_jit = jax.jit(solve_pose, static_argnames=_STATIC)
 
 
 def solve_batch(task, key, obj_pos, obj_mat, boxes=None, active=None, *, restarts: int = 64,
-                max_keep: int | None = None, max_iters: int = 100, repair_iters: int = 0):
+                max_keep: int | None = None, max_iters: int = 100, repair_iters: int = 0,
+                repair_seeds: int = 8):
   """Jitted `solve_many` (task and sizes static). Concrete poses are checked on the host first
   (`check_pose`: shapes, NaN, proper rotations), so a bad pose is an error that names it rather
-  than an empty result that looks like an unreachable pose."""
-  if not any(isinstance(x, jax.core.Tracer) for x in (obj_pos, obj_mat)):
+  than an empty result that looks like an unreachable pose.
+
+  ``repair_iters > 0``: the poses that the plain solve leaves without a solution are solved
+  again one by one, with the same seeds and `repair` (so their rows are what ``solve_many``
+  with repair gives; solved poses are returned as solved). One pose per call: on XLA:CPU
+  (jax 0.10.2, 2 cores) the repair vmapped over 16-20 poses x 64 seeds sometimes sat idle for
+  minutes (all threads waiting), where one pose takes seconds.
+  """
+  concrete = not any(isinstance(x, jax.core.Tracer) for x in (obj_pos, obj_mat))
+  if concrete:
     check_pose(obj_pos, obj_mat)
     if np.ndim(obj_pos) != 2:
       raise ValueError(f"solve_batch takes P poses: pos (P, 3), mat (P, 3, 3); got pos "
                        f"{np.shape(obj_pos)} (use solve_pose for one pose)")
   if repair_iters < 0:
     raise ValueError(f"repair_iters must be >= 0 (0: no collision repair), got {repair_iters}")
-  return _solve_many_jit(task, key, obj_pos, obj_mat, boxes, active, restarts=restarts,
-                         max_keep=max_keep, max_iters=max_iters, repair_iters=repair_iters)
+  sizes = dict(restarts=restarts, max_keep=max_keep, max_iters=max_iters)
+  qs, keep, err = _solve_many_jit(task, key, obj_pos, obj_mat, boxes, active, **sizes)
+  if repair_iters == 0:
+    return qs, keep, err
+  if not concrete:
+    raise ValueError("solve_batch with repair_iters > 0 needs concrete poses (it picks the "
+                     "unsolved ones on the host); call solve_many inside jit instead")
+  keys = jax.random.split(key, np.shape(obj_pos)[0])
+  for p in np.flatnonzero(~np.asarray(keep).any(-1)):
+    q, k, e = _solve_pose_jit(task, keys[p], jnp.asarray(obj_pos[p]), jnp.asarray(obj_mat[p]),
+                              boxes=boxes, active=active, repair_iters=repair_iters,
+                              repair_seeds=repair_seeds, **sizes)
+    qs, keep, err = qs.at[p].set(q), keep.at[p].set(k), err.at[p].set(e)
+  return qs, keep, err
 
 
 def check_pose(obj_pos, obj_mat):
