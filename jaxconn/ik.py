@@ -118,6 +118,7 @@ def solve_pose(task, key, obj_pos, obj_mat, *, restarts: int = 64, max_keep: int
   qs, err = jax.vmap(lambda q0: solve(task, tp, tm, q0, max_iters=max_iters, tol=tol))(seeds)
   if len(task.arm_dofs) > 1:
     qs, err = recombine_arms(task, qs, tp, tm, accept_tol)
+
   def checks(qs, err):
     valid = jax.vmap(lambda q: task.is_valid(q, boxes, active, margin))(qs)
     cres = jax.vmap(lambda q: jnp.linalg.norm(task.residual(q)))(qs)
@@ -131,7 +132,7 @@ def solve_pose(task, key, obj_pos, obj_mat, *, restarts: int = 64, max_keep: int
     idx = jax.lax.top_k(use.astype(jnp.int32), k)[1]   # ties: lower index first
     fixed, fixed_err = jax.vmap(lambda q: repair(task, q, tp, tm, boxes, active, iters=repair_iters,
                                                  margin=margin, tol=tol))(qs[idx])
-    # back to seed order by gathers (a scatter here hung XLA:CPU at 20 poses x 64 seeds)
+    # back to seed order (gathers and a select)
     hit = idx[None, :] == jnp.arange(qs.shape[0])[:, None]          # (R, k)
     which, moved = jnp.argmax(hit, axis=1), use & jnp.any(hit, axis=1)
     qs = jnp.where(moved[:, None], fixed[which], qs)
