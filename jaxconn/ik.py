@@ -132,11 +132,9 @@ def solve_pose(task, key, obj_pos, obj_mat, *, restarts: int = 64, max_keep: int
     idx = jax.lax.top_k(use.astype(jnp.int32), k)[1]   # ties: lower index first
     fixed, fixed_err = jax.vmap(lambda q: repair(task, q, tp, tm, boxes, active, iters=repair_iters,
                                                  margin=margin, tol=tol))(qs[idx])
-    # back to seed order (gathers and a select)
-    hit = idx[None, :] == jnp.arange(qs.shape[0])[:, None]          # (R, k)
-    which, moved = jnp.argmax(hit, axis=1), use & jnp.any(hit, axis=1)
-    qs = jnp.where(moved[:, None], fixed[which], qs)
-    err = jnp.where(moved, fixed_err[which], err)
+    use_k = use[idx]
+    qs = qs.at[idx].set(jnp.where(use_k[:, None], fixed, qs[idx]))
+    err = err.at[idx].set(jnp.where(use_k, fixed_err, err[idx]))
     valid = checks(qs, err)
   return qs, distinct_mask(qs, valid, min_dist, max_keep), err
 
@@ -166,11 +164,16 @@ def recombine_arms(task, qs, target_pos, target_mat, accept_tol: float = 1e-4):
   return mixed, err
 
 
+def pose_keys(key, num: int):
+  """The per-pose keys of `solve_many` (so `solve_batch`'s repair pass reuses the same seeds)."""
+  return jax.random.split(key, num)
+
+
 def solve_many(task, key, obj_pos, obj_mat, boxes=None, active=None, *, restarts: int = 64,
                max_keep: int | None = None, max_iters: int = 100, repair_iters: int = 0,
                repair_seeds: int = 8):
   """`solve_pose` over P poses: obj_pos (P, 3), obj_mat (P, 3, 3) -> q (P,R,n), keep (P,R), err (P,R)."""
-  keys = jax.random.split(key, obj_pos.shape[0])
+  keys = pose_keys(key, obj_pos.shape[0])
   return jax.vmap(lambda k, p, m: solve_pose(task, k, p, m, restarts=restarts, max_keep=max_keep,
                                              boxes=boxes, active=active, max_iters=max_iters,
                                              repair_iters=repair_iters,
@@ -210,7 +213,7 @@ def solve_batch(task, key, obj_pos, obj_mat, boxes=None, active=None, *, restart
   if not concrete:
     raise ValueError("solve_batch with repair_iters > 0 needs concrete poses (it picks the "
                      "unsolved ones on the host); call solve_many inside jit instead")
-  keys = jax.random.split(key, np.shape(obj_pos)[0])
+  keys = pose_keys(key, np.shape(obj_pos)[0])
   for p in np.flatnonzero(~np.asarray(keep).any(-1)):
     q, k, e = _solve_pose_jit(task, keys[p], jnp.asarray(obj_pos[p]), jnp.asarray(obj_mat[p]),
                               boxes=boxes, active=active, repair_iters=repair_iters,
