@@ -9,7 +9,7 @@
 The bundle is one small file that loads without the dataset::
 
     JAXCONN-BUNDLE\\n
-    {JSON header: format version, task, n, dims, sha256 and size of payload}\\n
+    {JSON header: format version, task, n, dims, sha256 and size of payload, sha256 of the header}\\n
     <msgpack payload (flax.serialization): {'params': ..., 'norm': {mean, std}}>
 
 It is written atomically (temporary file + rename); a truncated, altered or
@@ -85,8 +85,16 @@ def save_bundle(path: str | os.PathLike, variables: Mapping[str, Any], *,
       "extra": dict(extra or {}),
   }
   header["model"]["hidden"] = [int(w) for w in header["model"]["hidden"]]
+  header["header_sha256"] = _header_digest(header)
   blob = _MAGIC + json.dumps(header, sort_keys=True).encode() + b"\n" + payload
   return atomic_write(path, lambda f: f.write(blob), mode="wb")
+
+
+def _header_digest(header: Mapping[str, Any]) -> str:
+  """sha256 of the header's canonical JSON without its own digest (so an altered task name,
+  dimension or `extra` entry is caught like an altered payload)."""
+  body = {k: v for k, v in header.items() if k != "header_sha256"}
+  return hashlib.sha256(json.dumps(body, sort_keys=True).encode()).hexdigest()
 
 
 def read_bundle(path: str | os.PathLike, *, kind: str = "jaxconn-bundle",
@@ -118,13 +126,15 @@ def read_bundle(path: str | os.PathLike, *, kind: str = "jaxconn-bundle",
       raise KeyError("missing keys in model")
     ok = (sep and len(payload) == header["payload_bytes"] and
           hashlib.sha256(payload).hexdigest() == header["payload_sha256"])
+    # bundles written before the header digest existed have none; they still load
+    ok = ok and header.get("header_sha256", _header_digest(header)) == _header_digest(header)
   except (ValueError, KeyError, TypeError, AttributeError) as e:
     raise BundleError(f"{path}: corrupt bundle header ({e}); {fix}") from e
   if wrong_kind:
     raise BundleError(f"{path} is a {header['format']!r} bundle, not a {kind!r} "
                       "one: pass the bundle of the other model")
   if not ok:
-    raise BundleError(f"{path}: corrupt bundle (payload size or checksum "
+    raise BundleError(f"{path}: corrupt bundle (payload size or a checksum "
                       f"mismatch; truncated or modified?); {fix}")
   if header["version"] > _FORMAT_VERSION:
     raise BundleError(f"{path}: bundle format {header['version']} is newer "

@@ -210,6 +210,10 @@ def test_bad_inputs_are_refused(tmp_path, bundle_dir):
     allpairs.run("quadruple", **kw)
   with pytest.raises(allpairs.AllPairsError, match="no model bundle at .*python -m jaxconn.train"):
     allpairs.run(TASK, checkpoint=str(tmp_path / "nothing"), **kw)
+  broken = tmp_path / "broken.bundle"
+  broken.write_bytes(b"JAXCONN-BUNDLE\n{}")
+  with pytest.raises(allpairs.AllPairsError, match=f"{broken}: corrupt bundle header"):
+    allpairs.run(TASK, checkpoint=str(broken), **kw)
   with pytest.raises(SystemExit, match="jaxconn.allpairs: unknown task"):
     allpairs.main(["--task", "quadruple", "--out", str(tmp_path)])
   scenes = scenes_lib.load_scenes(TASK)

@@ -168,3 +168,35 @@ def test_solve_batch_rejects_negative_repair_iters():
   task = tasks.get_task("fixed_orientation")
   with pytest.raises(ValueError, match="repair_iters"):
     ik.solve_batch(task, jax.random.PRNGKey(0), np.zeros((1, 3)), np.eye(3)[None], repair_iters=-1)
+
+
+def test_solve_batch_repairs_only_the_unsolved_poses_with_their_own_seeds(monkeypatch):
+  """The host-side second pass: solved rows come from the batch as they are, each unsolved
+  pose is re-solved once with repair, with the key `solve_many` gave that pose."""
+  task = tasks.get_task("fixed_orientation")
+  P, R, n = 3, 4, task.n
+  base_q = jnp.arange(P * R * n, dtype=jnp.float32).reshape(P, R, n)
+  base_keep = jnp.array([[True, False, False, False], [False] * R, [False, True, False, False]])
+  base_err = jnp.ones((P, R))
+  monkeypatch.setattr(ik, "_solve_many_jit", lambda *a, **k: (base_q, base_keep, base_err))
+  calls = []
+
+  def fake_pose(task_, key, pos, mat, **kw):
+    calls.append((np.asarray(key), np.asarray(pos), kw["repair_iters"], kw["repair_seeds"]))
+    return -jnp.ones((R, n)), jnp.array([False, False, True, False]), jnp.zeros(R)
+  monkeypatch.setattr(ik, "_solve_pose_jit", fake_pose)
+  key = jax.random.PRNGKey(3)
+  pos = np.array([[0.5, 0.0, 0.4], [0.6, 0.1, 0.3], [0.4, -0.1, 0.5]], np.float32)
+  mat = np.broadcast_to(np.eye(3), (P, 3, 3))
+  q, keep, err = ik.solve_batch(task, key, pos, mat, restarts=R, repair_iters=7, repair_seeds=2)
+  assert len(calls) == 1                             # only pose 1 had no solution
+  k1, p1, iters, seeds = calls[0]
+  np.testing.assert_array_equal(k1, np.asarray(jax.random.split(key, P)[1]))
+  np.testing.assert_array_equal(p1, pos[1])
+  assert (iters, seeds) == (7, 2)
+  q, keep, err = map(np.asarray, (q, keep, err))
+  np.testing.assert_array_equal(q[[0, 2]], np.asarray(base_q)[[0, 2]])
+  np.testing.assert_array_equal(keep[[0, 2]], np.asarray(base_keep)[[0, 2]])
+  np.testing.assert_array_equal(q[1], -np.ones((R, n)))
+  np.testing.assert_array_equal(keep[1], [False, False, True, False])
+  np.testing.assert_array_equal(err[1], np.zeros(R))

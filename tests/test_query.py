@@ -1,5 +1,7 @@
 """FeatureModel: embed / distance / select_pair vs NumPy; bundle I/O."""
 
+import json
+
 import jax
 import numpy as np
 import pytest
@@ -144,6 +146,7 @@ def test_missing_and_corrupt_bundles(bundle, tmp_path):
       "magic": b"PK" + blob[2:],
       "header": blob[:20] + b"\0" + blob[21:],
       "key": blob.replace(b'"task"', b'"tusk"', 1),
+      "task": blob.replace(b'"task": "toy"', b'"task": "tay"', 1),   # valid JSON, altered value
       "empty": b"",
   }
   for name, data in cases.items():
@@ -151,6 +154,20 @@ def test_missing_and_corrupt_bundles(bundle, tmp_path):
     path.write_bytes(data)
     with pytest.raises(query.BundleError, match=str(path)):
       jaxconn.FeatureModel.load(path)
+
+
+def test_bundle_without_header_digest_still_loads(bundle, tmp_path):
+  """Bundles written before the header digest existed (format 1 all the same) load as before."""
+  blob = bundle[0].read_bytes()
+  head, _, payload = blob[len(query._MAGIC):].partition(b"\n")
+  header = json.loads(head)
+  assert len(header.pop("header_sha256")) == 64
+  path = tmp_path / "old.bundle"
+  path.write_bytes(query._MAGIC + json.dumps(header, sort_keys=True).encode() + b"\n" + payload)
+  old = jaxconn.FeatureModel.load(path)
+  q = _q(5)
+  np.testing.assert_array_equal(np.asarray(old.embed(q)),
+                                np.asarray(jaxconn.FeatureModel.load(bundle[0]).embed(q)))
 
 
 def test_bundle_shape_mismatch(bundle, tmp_path):
