@@ -82,7 +82,10 @@ if [[ ",$STAGES," == *",models,"* ]]; then  # reduced models for the planning be
     pack
   done
 fi
-[[ ",$STAGES," == *",plan,"* ]] && run plan 420 \
+# plan: PLAN_ARGS picks tasks / strategies; all queries of a task go into one batched call
+# (throughput); PLAN_ARGS="--task dual_fixed --scenes 20 --batch-queries 1" plans each query
+# alone (the latency of one query). Models: /tmp/runs/<task> (models stage, or .gpu_models).
+[[ ",$STAGES," == *",plan,"* ]] && run plan "${PLAN_S:-420}" \
   python3 -m jaxconn.bench --out results/gpu --time-limit 100 --checkpoint "/tmp/runs/{task}" \
   ${PLAN_ARGS:-}
 # latent: the latent planner's VAE for every model of the models stage, then its benchmark
