@@ -190,19 +190,15 @@ def _load_record(path: pathlib.Path, task: str, settings: dict) -> dict:
 
 def _load_model(task_name: str, checkpoint: str):
   """-> (FeatureModel, bundle path); a clear error where there is none."""
-  from jaxconn import query
   bundle = bench.bundle_path(task_name, checkpoint)
   if not bundle.is_file():
     raise AllPairsError(
         f"no model bundle at {bundle}: train one first, e.g. python -m jaxconn.train "
         f"--config {task_name}.py:quick --workdir {bundle.parent}")
   try:
-    fm = query.FeatureModel.load(bundle)
-  except query.BundleError as e:
+    return bench.load_model(task_name, bundle), str(bundle)
+  except bench.BenchError as e:
     raise AllPairsError(str(e)) from e
-  if fm.task != task_name:
-    raise AllPairsError(f"{bundle} is a model of task {fm.task!r}, not {task_name!r}")
-  return fm, str(bundle)
 
 
 def _subsample(mask: np.ndarray, k: int, rng: np.random.Generator) -> np.ndarray:

@@ -402,13 +402,19 @@ def ensure_model(task_name: str, checkpoint: str, train_arg: str | None,
           f"with the config's settings; to pass options, run python -m jaxconn.train --config "
           f"{spec} --workdir {workdir} yourself, then the benchmark again)") from e
     log(f"[bench] trained {task_name} in {time.perf_counter() - t0:.0f} s")
+  return load_model(task_name, bundle), str(bundle)
+
+
+def load_model(task_name: str, bundle: pathlib.Path):
+  """-> FeatureModel of the existing ``bundle``; BenchError if it is damaged or of another task."""
+  from jaxconn import query
   try:
     fm = query.FeatureModel.load(bundle)
   except query.BundleError as e:
     raise BenchError(str(e)) from e
   if fm.task != task_name:
     raise BenchError(f"{bundle} is a model of task {fm.task!r}, not {task_name!r}")
-  return fm, str(bundle)
+  return fm
 
 
 # ------------------------------------------------------------------ core ---

@@ -127,7 +127,8 @@ def read_bundle(path: str | os.PathLike, *, kind: str = "jaxconn-bundle",
     ok = (sep and len(payload) == header["payload_bytes"] and
           hashlib.sha256(payload).hexdigest() == header["payload_sha256"])
     # bundles written before the header digest existed have none; they still load
-    ok = ok and header.get("header_sha256", _header_digest(header)) == _header_digest(header)
+    ok = ok and ("header_sha256" not in header or
+                 header["header_sha256"] == _header_digest(header))
   except (ValueError, KeyError, TypeError, AttributeError) as e:
     raise BundleError(f"{path}: corrupt bundle header ({e}); {fix}") from e
   if wrong_kind:
