@@ -56,7 +56,8 @@ waypoints (the path file relative to the out dir, or null; ``load_path`` reads i
 ``np.cumsum(np.load(f)["bits_delta"], 0, dtype=np.uint32).view(np.float32)``; records
 before session 14 stored plain .npy), obstacles
 [[centre, half], ...], scene_xml (relative), batch {queries, elapsed_s,
-postprocess_s, capacity (tree slots at the end), grow_s}, check (null or a ``PathChecker`` report)}. Records are
+postprocess_s, capacity (tree slots at the end), grow_s, setup_s (before the clock:
+transfers, initialisation, compilation)}, check (null or a ``PathChecker`` report)}. Records are
 rewritten atomically after every batch; finished scenes are skipped when the
 command is re-run (resume). ``upgrades`` (optional) lists raises of the tree
 capacity ceiling on resume and the FULL queries re-planned for them.
@@ -591,8 +592,11 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
     log(f"[bench] {task_name}: all {num} scenes x {len(strategies)} strategies done")
     return records
 
+  prep_start = time.perf_counter()
   prep = prepare_queries(task, scenes, todo, records, out, base_fns, seed=seed,
                          checkpoint=checkpoint, train_arg=train_arg, log=log)
+  log(f"[bench] {task_name}: {len(todo)} quer{'y' if len(todo) == 1 else 'ies'} prepared in "
+      f"{time.perf_counter() - prep_start:.1f} s (scenes, candidates, pair choices)")
   pending, xml, row, batch_params = prep.pending, prep.xml, prep.row, prep.params
   sq, gq, smask, gmask = prep.start_q, prep.goal_q, prep.start_mask, prep.goal_mask
 
@@ -637,10 +641,14 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
                   time_limit=float(time_limit), progress=on_progress if progress else None)
     bar.n = done0 + len(batch)
     bar.refresh()
+    if not planned or getattr(res, "setup_s", 0.0) > 5.0:  # compilation, mostly
+      log(f"[bench] {task_name}: batch of {len(batch)}: set-up {getattr(res, 'setup_s', 0.0):.1f} s "
+          f"(compilation), search {res.elapsed_s:.1f} s, post-processing {res.postprocess_s:.1f} s")
     info = {"queries": len(batch), "elapsed_s": float(res.elapsed_s),
             "postprocess_s": float(res.postprocess_s),
             "capacity": int(getattr(res, "capacity", cfg.capacity)),
-            "grow_s": float(getattr(res, "grow_s", 0.0))}
+            "grow_s": float(getattr(res, "grow_s", 0.0)),
+            "setup_s": float(getattr(res, "setup_s", 0.0))}
     for b, q in enumerate(batch):
       _store(records[q.strategy], q, task_name, scenes, xml[q.scene], out,
              (res, b, info), smask[row[q.scene]].sum(), gmask[row[q.scene]].sum(),

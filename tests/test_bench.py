@@ -232,7 +232,7 @@ def fake_result(starts, goals, ok, fail, capacity=0):
       success=ok, status=np.where(ok, cbirrt.Status.SOLVED, fail),
       time_s=np.where(ok, 0.5, np.nan), iterations=np.full(b, 3), steps=np.full(b, 9),
       tree_sizes=np.ones((b, 2), int), paths=paths, path_length=np.where(ok, 1.0, np.nan),
-      elapsed_s=1.0, postprocess_s=0.1, capacity=capacity)
+      elapsed_s=1.0, postprocess_s=0.1, capacity=capacity, setup_s=7.5)
 
 
 def test_path_files_round_trip_bit_for_bit(tmp_path):
@@ -442,6 +442,9 @@ def test_raising_the_tree_ceiling_replans_only_full_queries(tmp_path, fo_scenes)
   assert new["queries"]["0"] == rec["queries"]["0"]
   assert new["queries"]["1"]["status"] == "SOLVED"
   assert new["queries"]["1"]["batch"]["capacity"] == 512  # the fake's cfg.capacity
+  assert new["queries"]["1"]["batch"]["setup_s"] == 7.5  # the fake's time before its clock
+  assert any("batch of 1: set-up 7.5 s (compilation), search 1.0 s" in m for m in logs)
+  assert any(m.startswith(f"[bench] {name}: 1 query prepared in ") for m in logs)
   assert new["settings"]["planner_config"]["max_capacity"] == 4096
   assert [u["replanned_full"] for u in new["upgrades"]] == [[1]]
   assert new["upgrades"][0]["from"] == {"capacity": 512, "max_capacity": 0}

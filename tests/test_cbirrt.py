@@ -189,6 +189,7 @@ def test_tree_growth_changes_nothing_but_fullness():
   _, _, ref = plan_sphere(gaps, cfg=big, max_iters=budget)
   assert ref.status[1] == cbirrt.Status.BUDGET and ref.tree_sizes[1].max() > 128
   assert ref.success[[0, 2]].all() and ref.capacity == 1024 and ref.grow_s == 0
+  assert ref.setup_s > 0  # compilation happens before the clock starts
   _, _, fixed = plan_sphere(gaps, cfg=dataclasses.replace(CFG, capacity=64),
                             max_iters=budget)
   assert fixed.status[1] == cbirrt.Status.FULL and fixed.tree_sizes[1].max() == 64

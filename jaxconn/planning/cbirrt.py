@@ -243,6 +243,7 @@ class PlanResult:
   postprocess_s: float     # extraction + shortcutting + densification wall time.
   capacity: int = 0        # slots per tree at the end (> cfg.capacity after growth).
   grow_s: float = 0.0      # wall time spent growing trees and compiling for them.
+  setup_s: float = 0.0     # wall time before the clock started (transfers, init, compilation).
 
   @property
   def path_len(self) -> np.ndarray:
@@ -891,6 +892,7 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
     sizes, the densified path (first waypoint == start, last == goal, as
     given) and its joint-space length.
   """
+  entry_time = time.perf_counter()
   starts, goals = jnp.asarray(starts), jnp.asarray(goals)
   lower = jnp.asarray(lower, starts.dtype)
   upper = jnp.asarray(upper, starts.dtype)
@@ -931,6 +933,7 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
   time_s = np.full(num + pad, np.nan)
   ticks, sec_per_tick = cfg.steps_per_chunk, None
   start_time = time.perf_counter()
+  setup_s = start_time - entry_time
   elapsed, grow_s = 0.0, 0.0
   while (status == Status.TIMEOUT).any() and elapsed < time_limit:
     if sec_per_tick is not None:  # size the chunk to the target and the limit
@@ -971,4 +974,4 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
       iterations=iterations, steps=steps, tree_sizes=tree_sizes,
       paths=paths, path_length=lengths, elapsed_s=elapsed,
       postprocess_s=time.perf_counter() - post_start,
-      capacity=static[1].capacity, grow_s=grow_s)
+      capacity=static[1].capacity, grow_s=grow_s, setup_s=setup_s)
