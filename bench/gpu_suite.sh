@@ -7,6 +7,8 @@
 # runs the benchmarks, and packs results/*gpu*, the logs and the models into one archive,
 # $OUT/gpu_suite.tgz, refreshed after every stage (the device tool returns at most 8 files,
 # so a stage that runs out of time still leaves the earlier stages' results).
+# The device call's own timeout must cover the stage limits plus about 90 s (wheel install,
+# imports, packing): a call cut by it returns nothing (session 25 lost a kin_all stage so).
 set -uo pipefail
 cd "$(dirname "$0")/.."
 STAGES="${1:-kin,train,query,kin_all}"
