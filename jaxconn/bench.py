@@ -635,7 +635,8 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
     group = sorted({q.scene for q in batch})
     scenes_txt = (f"scene {group[0]}" if len(group) == 1
                   else f"{len(group)} scenes, {group[0]}-{group[-1]}")
-    log(f"[bench] {task_name}: planning {len(batch)} queries ({scenes_txt}) in one batch, "
+    log(f"[bench] {task_name}: planning {len(batch)} quer{'y' if len(batch) == 1 else 'ies'} "
+        f"({scenes_txt}) in one batch, "
         f"{time_limit:g} s limit" + (" (compiling first)" if not planned else ""))
     res = plan_fn(fns, cfg, starts, goals, bparams, task.lower, task.upper, keys,
                   time_limit=float(time_limit), progress=on_progress if progress else None)

@@ -80,6 +80,7 @@ collision margins of a few millimetres are.
 
 from __future__ import annotations
 
+import concurrent.futures
 import dataclasses
 import enum
 import functools
@@ -915,19 +916,27 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
       params_axes, params, is_leaf=lambda x: x is None)
   lower, upper = sharding.replicate((lower, upper), mesh)
 
-  state = _init_batch(*static, starts, goals, keys, params, lower, upper)
-  state, _ = sharding.shard_batch(state, mesh)  # the layout _advance returns
-  # Compile every program before the clock starts.
-  jax.block_until_ready(_extract(state))
-  if cfg.shortcut_iters > 0:
-    lanes = _shortcut_lanes(num + pad)
-    take = np.zeros(lanes, np.int32)
-    _shortcut_call(static, np.zeros((lanes, 2 * cfg.capacity) + starts.shape[1:], starts.dtype),
-                   np.zeros(lanes, np.int32), sharding.to_host(keys)[take], take, params,
-                   lower, upper)
-  one = np.asarray(starts[:1])
-  _densify_edges(static, one, one, np.zeros(1, np.int32), params, lower, upper)
-  state = _advance(*static, state, params, lower, upper, budget, 0, mesh)
+  # Compile every program before the clock starts: the post-processing ones on worker
+  # threads while this one compiles initialisation and search (XLA compiles with the GIL
+  # released, so the programs compile side by side; results are discarded).
+  warm = []
+  with concurrent.futures.ThreadPoolExecutor(2) as pool:
+    if cfg.shortcut_iters > 0:
+      lanes = _shortcut_lanes(num + pad)
+      take = np.zeros(lanes, np.int32)
+      warm.append(pool.submit(
+          _shortcut_call, static,
+          np.zeros((lanes, 2 * cfg.capacity) + starts.shape[1:], starts.dtype),
+          np.zeros(lanes, np.int32), sharding.to_host(keys)[take], take, params, lower, upper))
+    one = np.asarray(starts[:1])
+    warm.append(pool.submit(_densify_edges, static, one, one, np.zeros(1, np.int32), params,
+                            lower, upper))
+    state = _init_batch(*static, starts, goals, keys, params, lower, upper)
+    state, _ = sharding.shard_batch(state, mesh)  # the layout _advance returns
+    jax.block_until_ready(_extract(state))  # before _advance donates the state
+    state = _advance(*static, state, params, lower, upper, budget, 0, mesh)
+    for f in warm:
+      f.result()  # re-raises a failed compilation here
   compiled = static  # the post-processing programs' config (growth replaces static)
   status, sizes = sharding.to_host((state.status, state.trees.size))
   time_s = np.full(num + pad, np.nan)
