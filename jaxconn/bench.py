@@ -642,14 +642,15 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
                   time_limit=float(time_limit), progress=on_progress if progress else None)
     bar.n = done0 + len(batch)
     bar.refresh()
-    if not planned or getattr(res, "setup_s", 0.0) > 5.0:  # compilation, mostly
-      log(f"[bench] {task_name}: batch of {len(batch)}: set-up {getattr(res, 'setup_s', 0.0):.1f} s "
+    setup_s = float(getattr(res, "setup_s", 0.0))
+    if not planned or setup_s > 5.0:  # compilation, mostly
+      log(f"[bench] {task_name}: batch of {len(batch)}: set-up {setup_s:.1f} s "
           f"(compilation), search {res.elapsed_s:.1f} s, post-processing {res.postprocess_s:.1f} s")
     info = {"queries": len(batch), "elapsed_s": float(res.elapsed_s),
             "postprocess_s": float(res.postprocess_s),
             "capacity": int(getattr(res, "capacity", cfg.capacity)),
             "grow_s": float(getattr(res, "grow_s", 0.0)),
-            "setup_s": float(getattr(res, "setup_s", 0.0))}
+            "setup_s": setup_s}
     for b, q in enumerate(batch):
       _store(records[q.strategy], q, task_name, scenes, xml[q.scene], out,
              (res, b, info), smask[row[q.scene]].sum(), gmask[row[q.scene]].sum(),
