@@ -526,7 +526,7 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
              progress: bool = True,
              planner_overrides: dict | None = None, scenes_path: str | None = None,
              plan_fn: Callable | None = None, latent: dict | None = None,
-             log=print) -> dict[str, dict]:
+             lanes: int = 1, log=print) -> dict[str, dict]:
   """Runs (or resumes) one task's queries; -> {strategy: record}.
 
   ``scenes`` overrides ``load_scenes(task_name, scenes_path)``;
@@ -537,6 +537,9 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
   order) go into one plan call, default all; ``check`` successful paths per
   strategy are re-checked with ``PathChecker`` (seeded sample); ``latent``
   overrides ``LATENT_DEFAULTS`` (the latent planner's chart settings).
+  ``lanes`` > 1: K independent searches per query, the first to solve it wins
+  (``cbirrt.plan(lanes=K)``; recorded in the settings, so records of another K
+  are not resumed into).
   """
   if planner not in PLANNERS:
     raise ValueError(f"unknown planner {planner!r}; use one of {PLANNERS}")
@@ -567,6 +570,10 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
   settings = {"time_limit": float(time_limit), "seed": int(seed),
               "tol": ptasks.DEFAULT_TOL, "margin": ptasks.DEFAULT_MARGIN,
               "planner_config": dataclasses.asdict(cfg), "scenes": scenes_id(scenes)}
+  if int(lanes) < 1:
+    raise ValueError(f"lanes must be >= 1, got {lanes}")
+  if lanes > 1:
+    settings["lanes"] = int(lanes)
   if planner == "latent":
     from jaxconn import latent as latent_lib
     chart_kw = {**LATENT_DEFAULTS, **(latent or {})}
@@ -637,9 +644,11 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
                   else f"{len(group)} scenes, {group[0]}-{group[-1]}")
     log(f"[bench] {task_name}: planning {len(batch)} quer{'y' if len(batch) == 1 else 'ies'} "
         f"({scenes_txt}) in one batch, "
-        f"{time_limit:g} s limit" + (" (compiling first)" if not planned else ""))
+        f"{time_limit:g} s limit" + (f", {lanes} lanes per query" if lanes > 1 else "")
+        + (" (compiling first)" if not planned else ""))
     res = plan_fn(fns, cfg, starts, goals, bparams, task.lower, task.upper, keys,
-                  time_limit=float(time_limit), progress=on_progress if progress else None)
+                  time_limit=float(time_limit), progress=on_progress if progress else None,
+                  **({"lanes": int(lanes)} if lanes > 1 else {}))
     bar.n = done0 + len(batch)
     bar.refresh()
     setup_s = float(getattr(res, "setup_s", 0.0))
@@ -1033,6 +1042,10 @@ def main(argv: Sequence[str] | None = None) -> int:
   p.add_argument("--max-capacity", type=int, default=262144,
                  help="trees grow (eightfold) up to this many nodes instead of failing FULL "
                       "(0: no growth); memory per query: 2 x nodes x (4 n + 4) bytes")
+  p.add_argument("--lanes", type=positive(int), default=1,
+                 help="independent searches per query, run side by side; the first to "
+                      "solve it wins (OR parallelism for the latency of one query on a GPU; "
+                      "on a CPU K lanes cost K times the work)")
   p.add_argument("--tables-only", action="store_true", help="only rewrite the tables")
   p.add_argument("--no-progress", action="store_true")
   args = p.parse_args(argv)
@@ -1053,7 +1066,7 @@ def main(argv: Sequence[str] | None = None) -> int:
                  batch_queries=args.batch_queries or None, check=args.check,
                  capacity=args.capacity, max_capacity=args.max_capacity,
                  progress=not args.no_progress,
-                 scenes_path=args.scenes_path,
+                 scenes_path=args.scenes_path, lanes=args.lanes,
                  latent={"step": args.latent_step, "jump_prob": args.jump_prob})
       except BenchError as e:
         raise SystemExit(f"jaxconn.bench: {e}") from e

@@ -122,7 +122,8 @@ def test_cli_rejects_unknown_names():
     (["--time-limit", "nan"], "--time-limit: must be a finite number > 0, got 'nan'"),
     (["--time-limit", "soon"], "--time-limit: 'soon' is not a number"),
     (["--scenes", "-1"], "--scenes: must be a finite number > 0, got '-1'"),
-    (["--scenes", "2.5"], "--scenes: '2.5' is not an integer")])
+    (["--scenes", "2.5"], "--scenes: '2.5' is not an integer"),
+    (["--lanes", "0"], "--lanes: must be a finite number > 0, got '0'")])
 def test_cli_rejects_bad_numbers(capsys, args, match):
   with pytest.raises(SystemExit) as e:
     bench.main(args)
@@ -354,6 +355,31 @@ def test_batch_queries_plans_each_query_alone_with_the_same_inputs(tmp_path, fo_
   with pytest.raises(ValueError, match="batch_scenes or batch_queries"):
     bench.run_task("fixed_orientation", out=tmp_path, scenes=fo_scenes, batch_scenes=1,
                    batch_queries=1)
+
+
+def test_lanes_reach_the_planner_and_the_settings(tmp_path, fo_scenes):
+  """--lanes K: the planner gets lanes=K (lanes 1: the plain call, no keyword), the
+  record's settings say K, and a record of another K is not resumed into."""
+  seen = []
+
+  def fake_plan(fns, cfg, starts, goals, params, lower, upper, keys, **kw):
+    seen.append(kw.get("lanes"))
+    return fake_result(starts, goals, np.ones(len(starts), bool), fail=0)
+
+  kw = dict(strategies=("joint",), num_scenes=1, time_limit=1.0, scenes=fo_scenes, check=0,
+            progress=False, plan_fn=fake_plan)
+  logs = []
+  bench.run_task("fixed_orientation", out=tmp_path / "k4", lanes=4, log=logs.append, **kw)
+  bench.run_task("fixed_orientation", out=tmp_path / "k1", **kw)
+  assert seen == [4, None]
+  assert any("4 lanes per query" in line for line in logs)
+  rec = lambda d: json.loads(bench.record_path(tmp_path / d, "fixed_orientation", "cbirrt",
+                                               "joint").read_text())
+  assert rec("k4")["settings"]["lanes"] == 4 and "lanes" not in rec("k1")["settings"]
+  with pytest.raises(bench.BenchError):
+    bench.run_task("fixed_orientation", out=tmp_path / "k4", lanes=2, **kw)
+  with pytest.raises(ValueError, match="lanes"):
+    bench.run_task("fixed_orientation", out=tmp_path / "k0", lanes=0, **kw)
 
 
 def test_resuming_other_strategies_needs_no_model(tmp_path, fo_scenes, bundle_dir):

@@ -156,6 +156,58 @@ def test_solved_problems_stop_consuming_iterations():
     np.testing.assert_array_equal(mixed.paths[b], easy.paths[b])
 
 
+def test_lanes_solve_each_query_with_its_fastest_lane():
+  # lanes=K runs K searches per query; the reference is the plain planner on the
+  # B * K lane problems as separate problems (lane 0: the query's key, lane j:
+  # fold_in(key, j)), each run to the end. Per query the result must be the
+  # solved lane with the fewest steps (ties: the lowest lane), whatever the
+  # host's chunking; the impossible query (gap 0) fails in every lane.
+  gaps, lanes, budget = [0.3, 0.0, 0.2], 4, 300
+  starts, goals, scene = sphere_problems(gaps)
+  keys = jax.random.split(jax.random.key(11), len(gaps))
+  raw = jax.random.key_data(keys)
+  lane_keys = jnp.stack([raw[b] if j == 0 else jax.random.fold_in(raw[b], j)
+                         for b in range(len(gaps)) for j in range(lanes)])
+  rep = lambda x: np.repeat(np.asarray(x), lanes, axis=0)
+  ref = cbirrt.plan(toy.SPHERE, CFG, rep(starts), rep(goals), jax.tree.map(rep, scene),
+                    -LIM3, LIM3, lane_keys, max_iters=budget)
+  runs = [cbirrt.plan(toy.SPHERE, CFG, starts, goals, scene, -LIM3, LIM3, keys,
+                      max_iters=budget, lanes=lanes, target_chunk_s=chunk)
+          for chunk in (1e-4, 0.05)]  # a few ticks per chunk, and many
+  for b in range(len(gaps)):
+    row = slice(b * lanes, (b + 1) * lanes)
+    solved = np.flatnonzero(ref.success[row])
+    for res in runs:
+      assert res.lanes == lanes and len(res.paths) == len(gaps)
+      if not len(solved):
+        assert not res.success[b] and len(res.paths[b]) == 0
+        assert res.status[b] in (cbirrt.Status.BUDGET, cbirrt.Status.FULL)
+        assert res.iterations[b] == ref.iterations[row].sum()  # every lane ran out
+        continue
+      win = b * lanes + solved[np.argmin(ref.steps[row][solved])]
+      assert res.success[b] and res.status[b] == cbirrt.Status.SOLVED
+      np.testing.assert_array_equal(res.paths[b], ref.paths[win])
+      np.testing.assert_array_equal(res.tree_sizes[b], ref.tree_sizes[win])
+      # The other lanes stopped when the winner was seen solved: no more work
+      # than running them to the end, at least the winner's own.
+      assert ref.iterations[win] <= res.iterations[b] <= ref.iterations[row].sum()
+      check_path(res.paths[b], starts[b], goals[b], sphere_residual,
+                 band_hit(0.2, gaps[b]), -LIM3, LIM3)
+  assert not runs[0].success[1] and runs[0].success[[0, 2]].all()
+  assert runs[0].iterations[0] < ref.iterations[:lanes].sum()  # short chunks: stopped early
+  # Some query's fastest lane is not lane 0 (else the test shows nothing).
+  assert any(np.argmin(np.where(ref.success[b * lanes:(b + 1) * lanes],
+                                ref.steps[b * lanes:(b + 1) * lanes], 1 << 30)) > 0
+             for b in (0, 2))
+  one = cbirrt.plan(toy.SPHERE, CFG, starts, goals, scene, -LIM3, LIM3, keys,
+                    max_iters=budget, lanes=1)  # lane 0 alone: the plain planner
+  for b in range(len(gaps)):
+    np.testing.assert_array_equal(one.paths[b], ref.paths[b * lanes])
+  for bad in (0, -1, 1.5, True):
+    with pytest.raises(ValueError, match="lanes"):
+      cbirrt.plan(toy.SPHERE, CFG, starts, goals, scene, -LIM3, LIM3, keys, lanes=bad)
+
+
 def test_time_limit_honoured():
   # Trees large enough not to fill within the limit: the clock stops the
   # impossible problems, the possible one is solved on the way.

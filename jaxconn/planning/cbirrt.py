@@ -49,7 +49,9 @@ Timing: ``plan`` compiles everything before its clock starts. ``time_s[b]`` is
 the wall time from the start of the search to the end of the chunk in which
 problem b was solved (chunks last about ``target_chunk_s``, so this is
 conservative by at most one chunk); in a batch, the B problems share the
-device, so it is the batch's time, not a single query's. Path post-processing
+device, so it is the batch's time, not a single query's (``lanes``: OR-parallel
+searches of each query, for the latency of one query on a device that one
+search leaves idle; see ``plan``). Path post-processing
 (extraction, shortcutting, densification, re-validation) runs once after the
 search and is reported as ``postprocess_s`` for the whole batch; the solved
 paths are shortcut a few at a time (``_SHORTCUT_LANES``: unsolved problems cost
@@ -126,6 +128,7 @@ class Status(enum.IntEnum):
   FULL = 3      # a tree ran out of capacity
   INVALID = 4   # start or goal invalid or off the manifold
   REJECTED = 5  # the densified path failed the final re-validation
+  SUPERSEDED = 6  # plan(lanes=K) only, inside the search: a sibling lane solved the query
 
 
 @dataclasses.dataclass(frozen=True)
@@ -245,6 +248,7 @@ class PlanResult:
   capacity: int = 0        # slots per tree at the end (> cfg.capacity after growth).
   grow_s: float = 0.0      # wall time spent growing trees and compiling for them.
   setup_s: float = 0.0     # wall time before the clock started (transfers, init, compilation).
+  lanes: int = 1           # searches per query (``plan(lanes=K)``); arrays are per query.
 
   @property
   def path_len(self) -> np.ndarray:
@@ -856,6 +860,83 @@ def _check_chart(chart: LatentChart, n: int, dtype) -> None:
     raise ValueError(f"LatentChart: need 0 <= jump_prob <= 1 and step > 0, got "
                      f"jump_prob={chart.jump_prob}, step={chart.step}")
 
+# ------------------------------------------------------------------ lanes ---
+#
+# plan(lanes=K) runs K independent searches of every query side by side (OR
+# parallelism: the query is solved when its first lane is). The batch then has
+# B * K rows, query b's lanes in rows b*K .. b*K + K - 1; lane 0 keeps the
+# query's own key, so lanes=1 is exactly the plain planner. Every running row
+# advances one constrained step per tick, so the lanes of a query move in
+# lock-step and a solved lane's ``total_steps`` is the tick it was solved at:
+# the winner is the solved lane with the fewest ticks (ties: the lowest lane),
+# which does not depend on how the host chunked the ticks.
+
+
+def _lane_keys(keys: jax.Array, lanes: int) -> jax.Array:
+  """Raw keys (B, 2) -> (B * K, 2): lane 0 the query's key, lane j fold_in(key, j)."""
+  more = jax.vmap(lambda k: jax.vmap(lambda j: jax.random.fold_in(k, j))(
+      jnp.arange(1, lanes)))(keys)
+  return jnp.concatenate([keys[:, None], more], axis=1).reshape(-1, keys.shape[-1])
+
+
+def _repeat_rows(tree: Any, lanes: int, params_axes: Any = 0) -> Any:
+  """Batched leaves (B, ...) -> (B * K, ...), each row repeated K times in place."""
+  rep = lambda x: jnp.repeat(jnp.asarray(x), lanes, axis=0)
+  return jax.tree.map(
+      lambda ax, sub: sub if ax is None else jax.tree.map(rep, sub),
+      params_axes, tree, is_leaf=lambda x: x is None)
+
+
+def _row_query(rows: int, num: int, lanes: int) -> np.ndarray:
+  """-> query index of each of ``rows`` batch rows (padding rows copy row num - 1)."""
+  return np.minimum(np.arange(rows), num - 1) // lanes
+
+
+def _query_status(status: np.ndarray, lanes: int) -> np.ndarray:
+  """Lane statuses (B * K,) -> per query: SOLVED if a lane is, else TIMEOUT if a
+  lane is still searching, else lane 0's."""
+  st = status.reshape(-1, lanes)
+  return np.where((st == Status.SOLVED).any(1), Status.SOLVED,
+                  np.where((st == Status.TIMEOUT).any(1), Status.TIMEOUT, st[:, 0]))
+
+
+def _winners(status: np.ndarray, ticks: np.ndarray, lanes: int) -> np.ndarray:
+  """-> (B,) row of each query's winning lane (lane 0 where none solved)."""
+  st, ticks = status.reshape(-1, lanes), ticks.reshape(-1, lanes).astype(np.int64)
+  order = np.where(st == Status.SOLVED, ticks, np.iinfo(np.int64).max)
+  return np.arange(len(st)) * lanes + np.argmin(order, axis=1)
+
+
+@jax.jit
+def _set_status(state: PlanState, mask: jax.Array, value: jax.Array) -> PlanState:
+  return state.replace(status=jnp.where(mask, value, state.status).astype(jnp.int32))
+
+
+def _supersede(state: PlanState, status: np.ndarray, mask: np.ndarray,
+               mesh) -> tuple[PlanState, np.ndarray]:
+  """Marks rows ``mask`` SUPERSEDED on the device and in the host copy ``status``."""
+  if not mask.any():
+    return state, status
+  dev_mask, _ = sharding.shard_batch(jnp.asarray(mask), mesh)
+  state, _ = sharding.shard_batch(
+      _set_status(state, dev_mask, jnp.int32(Status.SUPERSEDED)), mesh)
+  status = np.where(mask, Status.SUPERSEDED, status)
+  return state, status
+
+
+def _retire_lanes(state: PlanState, status: np.ndarray, num: int, lanes: int,
+                  mesh) -> tuple[PlanState, np.ndarray]:
+  """Stops the still-searching lanes of every query that a lane has solved."""
+  owner = _row_query(len(status), num, lanes)
+  solved = np.zeros(num // lanes, bool)
+  np.logical_or.at(solved, owner[:num], status[:num] == Status.SOLVED)
+  return _supersede(state, status, solved[owner] & (status == Status.TIMEOUT), mesh)
+
+
+@jax.jit
+def _take_rows(state: PlanState, rows: jax.Array) -> PlanState:
+  return jax.tree.map(lambda x: x[rows], state)
+
 
 def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
          goals: jax.Array, params: Any, lower: jax.Array, upper: jax.Array,
@@ -863,7 +944,7 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
          max_iters: int | np.ndarray | None = None, params_axes: Any = 0,
          target_chunk_s: float = 0.05,
          progress: Callable[[Progress], None] | None = None,
-         mesh: jax.sharding.Mesh | None = None) -> PlanResult:
+         mesh: jax.sharding.Mesh | None = None, lanes: int = 1) -> PlanResult:
   """starts (B, n), goals (B, n), params (B, ...), lower (n,), upper (n,), key -> PlanResult.
 
   Args:
@@ -887,6 +968,14 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
       devices; ``jaxconn.sharding``), B padded to a multiple of their count
       with copies of the last problem (same key: they finish when it does;
       dropped from the result). Per-problem results do not depend on it.
+    lanes: independent searches per problem (K, default 1), run side by side
+      in one batch of B * K rows; a problem is solved when its first lane is
+      (OR parallelism: on a GPU, where one problem leaves the device mostly
+      idle, K lanes cost little more per tick than one and cut the time to a
+      solution; on a CPU they cost K times the work). Lane 0 is the plain
+      search with the problem's key; ``max_iters`` is per lane. The result
+      stays per problem: the winning lane's status, time, tree sizes and path,
+      iterations and steps summed over the lanes.
 
   Returns:
     A ``PlanResult``: per problem success, status, time, iterations, tree
@@ -906,6 +995,13 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
   keys = _problem_keys(key, num)
   budget = np.iinfo(np.int32).max if max_iters is None else max_iters
   budget = jnp.broadcast_to(jnp.asarray(budget, jnp.int32), (num,))
+  if isinstance(lanes, bool) or not isinstance(lanes, (int, np.integer)) or lanes < 1:
+    raise ValueError(f"lanes must be an integer >= 1 (searches per problem), got {lanes!r}")
+  lanes, queries = int(lanes), num
+  if lanes > 1:
+    starts, goals, budget = _repeat_rows((starts, goals, budget), lanes)
+    params = _repeat_rows(params, lanes, params_axes)
+    keys, num = _lane_keys(keys, lanes), num * lanes
   static = (fns, cfg, params_axes)
   mesh = sharding.batch_mesh() if mesh is None else mesh
   (starts, goals, keys, budget), pad = sharding.shard_batch(
@@ -919,18 +1015,21 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
   # Compile every program before the clock starts: the post-processing ones on worker
   # threads while this one compiles initialisation and search (XLA compiles with the GIL
   # released, so the programs compile side by side; results are discarded).
+  # With lanes the post-processing runs on the Q winners' rows (params gathered the same way).
   warm = []
+  post_params = params if lanes == 1 else _take(params, np.zeros(queries, np.int32), params_axes)
   with concurrent.futures.ThreadPoolExecutor(2) as pool:
     if cfg.shortcut_iters > 0:
-      lanes = _shortcut_lanes(num + pad)
-      take = np.zeros(lanes, np.int32)
+      rows = _shortcut_lanes(num + pad if lanes == 1 else queries)
+      take = np.zeros(rows, np.int32)
       warm.append(pool.submit(
           _shortcut_call, static,
-          np.zeros((lanes, 2 * cfg.capacity) + starts.shape[1:], starts.dtype),
-          np.zeros(lanes, np.int32), sharding.to_host(keys)[take], take, params, lower, upper))
+          np.zeros((rows, 2 * cfg.capacity) + starts.shape[1:], starts.dtype),
+          np.zeros(rows, np.int32), sharding.to_host(keys)[take], take, post_params,
+          lower, upper))
     one = np.asarray(starts[:1])
-    warm.append(pool.submit(_densify_edges, static, one, one, np.zeros(1, np.int32), params,
-                            lower, upper))
+    warm.append(pool.submit(_densify_edges, static, one, one, np.zeros(1, np.int32),
+                            post_params, lower, upper))
     state = _init_batch(*static, starts, goals, keys, params, lower, upper)
     state, _ = sharding.shard_batch(state, mesh)  # the layout _advance returns
     jax.block_until_ready(_extract(state))  # before _advance donates the state
@@ -965,15 +1064,32 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
     sec_per_tick = (now - chunk_start) / ticks
     elapsed = now - start_time
     time_s[(status == Status.SOLVED) & np.isnan(time_s)] = elapsed
+    if lanes > 1:  # a solved query's other lanes stop
+      state, status = _retire_lanes(state, np.asarray(status), num, lanes, mesh)
     if progress is not None:
-      progress(Progress(elapsed, status[:num], iterations[:num]))
+      if lanes == 1:
+        progress(Progress(elapsed, status[:num], iterations[:num]))
+      else:
+        progress(Progress(elapsed, _query_status(status[:num], lanes),
+                          iterations[:num].reshape(-1, lanes).sum(1)))
 
   post_start = time.perf_counter()
-  paths, status = _postprocess(static, compiled, state, params, lower, upper,
-                               np.asarray(status))
-  status, paths, time_s = status[:num], paths[:num], time_s[:num]
   iterations, steps, tree_sizes = sharding.unpad(sharding.to_host(
       (state.iteration, state.total_steps, state.trees.size)), pad)
+  status = np.asarray(status)
+  if lanes == 1:
+    paths, status = _postprocess(static, compiled, state, params, lower, upper, status)
+    status, paths, time_s = status[:num], paths[:num], time_s[:num]
+  else:  # post-process each query's winning lane only
+    win = _winners(status[:num], steps, lanes)
+    paths, win_status = _postprocess(
+        static, compiled, _take_rows(state, jnp.asarray(win)),
+        _take(params, win, params_axes), lower, upper, status[win])
+    status = np.where(_query_status(status[:num], lanes) == Status.SOLVED, win_status,
+                      _query_status(status[:num], lanes))
+    time_s, tree_sizes = time_s[win], tree_sizes[win]
+    iterations = iterations.reshape(-1, lanes).sum(1)
+    steps = steps.reshape(-1, lanes).sum(1)
   success = status == Status.SOLVED
   lengths = np.array([np.linalg.norm(np.diff(p.astype(np.float64), axis=0),
                                      axis=-1).sum() if s else np.nan
@@ -983,4 +1099,4 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
       iterations=iterations, steps=steps, tree_sizes=tree_sizes,
       paths=paths, path_length=lengths, elapsed_s=elapsed,
       postprocess_s=time.perf_counter() - post_start,
-      capacity=static[1].capacity, grow_s=grow_s, setup_s=setup_s)
+      capacity=static[1].capacity, grow_s=grow_s, setup_s=setup_s, lanes=lanes)
