@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The GPU benchmark suite in one call (device machine: Python 3.12, CUDA jax, no network).
 #
-#   bash bench/gpu_suite.sh [STAGES]   STAGES: comma list of kin,train,query,dual_data,ik,kin_all,paper,models,plan,latent,allpairs
+#   bash bench/gpu_suite.sh [STAGES]   STAGES: comma list of kin,train,query,dual_data,ik,kin_all,paper,models,plan,latent,lanes,allpairs
 #
 # Installs the wheels carried in .whl/ (mujoco, mujoco-mjx, umap-learn, ...; see README),
 # runs the benchmarks, and packs results/*gpu*, the logs and the models into one archive,
@@ -102,6 +102,9 @@ if [[ ",$STAGES," == *",latent,"* ]]; then
     --time-limit 100 --checkpoint "/tmp/runs/{task}" \
     --task "$(echo ${MODEL_TASKS:-fixed_orientation dual dual_fixed triple} | tr ' ' ',')" ${PLAN_ARGS:-}
 fi
+# lanes: one query alone against K OR-parallel searches (bench/lanes.py; Joint-Space needs no model)
+[[ ",$STAGES," == *",lanes,"* ]] && run lanes "${LANES_S:-480}" \
+  python3 bench/lanes.py --out results/gpu_lanes --checkpoint "/tmp/runs/{task}" ${LANES_ARGS:-}
 # allpairs: every start x goal pair of 100 dual_fixed scenes (models from the models stage)
 [[ ",$STAGES," == *",allpairs,"* ]] && run allpairs "${ALLPAIRS_S:-540}" \
   python3 -m jaxconn.allpairs --task dual_fixed --scenes 100 --time-limit 10 --max-candidates 8 \

@@ -1,0 +1,44 @@
+"""bench/lanes.py's summary on hand-written benchmark records."""
+import pathlib
+import sys
+
+import numpy as np
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "bench"))
+
+import lanes  # noqa: E402
+
+
+def _rec(times, iterations=10):
+  """scene -> time (None: unsolved) -> a record with those queries."""
+  return {"queries": {str(s): {"success": t is not None, "time_s": t, "iterations": iterations,
+                               "batch": {"setup_s": 5.0}} for s, t in times.items()}}
+
+
+def test_summary_by_hand():
+  records = {1: _rec({0: 4.0, 1: 8.0, 2: None}, 10),
+             8: _rec({0: 1.0, 1: None, 2: 3.0}, 40)}
+  s = lanes.summarize(records, "dual_fixed", "joint")
+  assert s["paper_mean_s"] == pytest.approx(56.163) and s["target_s"] == pytest.approx(5.6163)
+  one, eight = s["rows"]
+  assert (one["lanes"], one["solved"], one["queries"]) == (1, 2, 3)
+  assert one["mean_s"] == 6.0 and one["median_s"] == 6.0 and one["max_s"] == 8.0
+  assert one["speedup_vs_1"] is None and one["setup_s_first"] == 5.0
+  # Only scene 0 is solved by both: 4.0 / 1.0.
+  assert eight["solved"] == 2 and eight["mean_s"] == 2.0 and eight["common_solved"] == 1
+  assert eight["speedup_vs_1"] == 4.0 and eight["iterations_mean"] == 40
+  text = lanes.markdown(s, {"device": "cpu: cpu x1", "jax": "0", "mujoco": "0",
+                            "git_commit": "abc"}, "python bench/lanes.py", 12.0)
+  assert "| 8 | 2 / 3 | 2.00 | 2.00 | 3.00 | 4.00x (1) | 40.00 |" in text
+  assert "| 1 | 2 / 3 | 6.00 | 6.00 | 8.00 | - | 10.00 |" in text
+
+
+def test_nothing_solved_and_bad_lanes(capsys):
+  s = lanes.summarize({1: _rec({0: None})}, "dual", "feature")
+  assert s["rows"][0]["mean_s"] is None and np.isfinite(s["target_s"])
+  for bad in ("0,8", "x"):
+    with pytest.raises(SystemExit):
+      lanes.main(["--lanes", bad])
+    assert "--lanes" in capsys.readouterr().err
