@@ -51,6 +51,14 @@ def _compute() -> dict[str, np.ndarray]:
   out.update(plan_status=res.status, plan_iterations=res.iterations,
              plan_steps=res.steps, plan_tree_sizes=res.tree_sizes,
              plan_paths=res.padded_paths())
+  # The same with 3 lanes per problem: 18 rows, padded to 20 on 4 devices. The
+  # winners do not depend on the chunking; the summed iterations do (lanes stop
+  # at the chunk end after the winner), so they are not compared.
+  res = cbirrt.plan(toy.SPHERE, cbirrt.CBiRRTConfig(capacity=256, shortcut_iters=3),
+                    starts, goals, scene, -lim, lim, jax.random.key(0), max_iters=150,
+                    lanes=3)
+  out.update(lanes_status=res.status, lanes_tree_sizes=res.tree_sizes,
+             lanes_paths=res.padded_paths())
 
   # Training: 3 data-parallel steps of a tiny model, batch 16.
   rng = np.random.default_rng(0)
@@ -130,8 +138,10 @@ def test_data_chunk_bitwise(results):
 def test_planner_bitwise(results):
   single, sharded = results
   assert (single["plan_status"] == 1).sum() >= 3  # the open corridors solve
+  assert (single["lanes_status"] == 1).sum() >= (single["plan_status"] == 1).sum()
   for key in ("plan_status", "plan_iterations", "plan_steps",
-              "plan_tree_sizes", "plan_paths"):
+              "plan_tree_sizes", "plan_paths", "lanes_status", "lanes_tree_sizes",
+              "lanes_paths"):
     np.testing.assert_array_equal(sharded[key], single[key], err_msg=key)
 
 
