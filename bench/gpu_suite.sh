@@ -20,6 +20,16 @@ else
   export PYTHONPATH="$PWD"
 fi
 export PYTHONUNBUFFERED=1 TF_CPP_MIN_LOG_LEVEL=2
+# JAX's persistent compilation cache: the planner's programs take about 5 minutes to compile on
+# the GPU. The cache goes back as $OUT/jax_cache.tgz (when under 15 MiB); unpacked into .jaxcache/
+# (ignored, carried) it is loaded by the next call, where a machine with the same GPU model,
+# jax and code skips those compilations (another GPU model just misses). JAX_CACHE=0: off.
+if [ "${JAX_CACHE:-1}" = 1 ]; then
+  mkdir -p /tmp/jaxcache
+  [ -d .jaxcache ] && cp -rn .jaxcache/. /tmp/jaxcache/ && echo "jax cache: $(ls /tmp/jaxcache | wc -l) entries carried in"
+  export JAX_COMPILATION_CACHE_DIR=/tmp/jaxcache JAX_PERSISTENT_CACHE_MIN_COMPILE_TIME_SECS=1 \
+    JAX_PERSISTENT_CACHE_MIN_ENTRY_SIZE_BYTES=0
+fi
 # Every module the stages import, before any stage runs: a wheel missing from .whl/ fails here
 # in seconds, naming the module (session 22's first machine lacked ml_collections).
 python3 -c "
@@ -42,6 +52,12 @@ mkdir -p "$OUTDIR" "$FINAL" results
 pack() {
   cp -r results/*gpu* "$OUTDIR/" 2>/dev/null || true
   tar -czf "$FINAL/gpu_suite.tgz.tmp" -C "$OUTDIR" . && mv "$FINAL/gpu_suite.tgz.tmp" "$FINAL/gpu_suite.tgz"
+  if [ -n "${JAX_COMPILATION_CACHE_DIR:-}" ] && [ -d "$JAX_COMPILATION_CACHE_DIR" ]; then
+    tar -czf "$FINAL/jax_cache.tgz.tmp" -C "$JAX_COMPILATION_CACHE_DIR" . && \
+    if [ "$(stat -c %s "$FINAL/jax_cache.tgz.tmp")" -lt 15728640 ]; then
+      mv "$FINAL/jax_cache.tgz.tmp" "$FINAL/jax_cache.tgz"
+    else rm -f "$FINAL/jax_cache.tgz.tmp"; echo "jax cache over 15 MiB: not returned"; fi
+  fi
 }
 nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv | tee "$OUTDIR/gpu.txt"
 run() {  # run NAME TIMEOUT CMD...
