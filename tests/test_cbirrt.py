@@ -156,6 +156,42 @@ def test_solved_problems_stop_consuming_iterations():
     np.testing.assert_array_equal(mixed.paths[b], easy.paths[b])
 
 
+def test_chunked_edge_check_gives_the_full_edge_verdict():
+  # The planning-time check (rounds of a few points, stopping at the first
+  # failure) against _edge's one-shot evaluation of every point at full size:
+  # the same verdict on edges of 1 to beyond max_edge_segments segments, free
+  # and through the band (gap 0.3 around longitude 0), on and off the sphere.
+  cfg = dataclasses.replace(CFG, step=0.1)
+  chunk, most = cbirrt._edge_chunk(cfg), cfg.max_edge_segments
+  assert 1 < chunk < most
+  rng = np.random.default_rng(5)
+  lat = rng.uniform(-0.6, 0.6, 400)
+  lon = rng.uniform(-np.pi, np.pi, 400)
+  qa = np.stack([toy.sphere_point(a, b) for a, b in zip(lat, lon)])
+  d = rng.normal(size=(400, 3))
+  d /= np.linalg.norm(d, axis=1, keepdims=True)
+  length = rng.uniform(0.0, 1.3 * most * cbirrt._spacing(cfg), 400)
+  qb = np.array(jax.vmap(lambda q: toy.SPHERE.project(q, None)[0])(
+      jnp.asarray(qa + length[:, None] * d, jnp.float32)))
+  qb[::17] += 0.05  # some ends off the manifold
+  scene = toy.SphereScene(half_height=jnp.float32(0.2), gap=jnp.float32(0.3),
+                          margin=jnp.float32(0.01))
+  lo, hi = -LIM3, LIM3
+  full = jax.jit(jax.vmap(lambda a, b: cbirrt._edge(toy.SPHERE, cfg, a, b, scene, lo, hi,
+                                                    cbirrt._STRICT)[2]))(qa, qb)
+  chunked = jax.jit(jax.vmap(lambda a, b, on: cbirrt._edge_ok(
+      toy.SPHERE, cfg, a, b, scene, lo, hi, on)))
+  got = chunked(qa, qb, np.ones(400, bool))
+  np.testing.assert_array_equal(np.asarray(got), np.asarray(full))
+  segs = np.ceil(np.linalg.norm(qb - qa, axis=1) / cbirrt._spacing(cfg))
+  for cut in (segs <= chunk, (segs > chunk) & (segs <= most), segs > most):
+    assert cut.sum() >= 20  # every regime is exercised
+  assert np.asarray(full)[(segs > chunk) & (segs <= most)].any()  # long valid edges
+  assert not np.asarray(full)[(segs > chunk) & (segs <= most)].all()
+  assert not np.asarray(got)[segs > most].any()
+  assert not np.asarray(chunked(qa, qb, np.zeros(400, bool))).any()  # inactive: no verdict
+
+
 def test_lanes_solve_each_query_with_its_fastest_lane():
   # lanes=K runs K searches per query; the reference is the plain planner on the
   # B * K lane problems as separate problems (lane 0: the query's key, lane j:

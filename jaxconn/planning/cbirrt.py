@@ -323,12 +323,10 @@ def _spacing(cfg: CBiRRTConfig) -> float:
   return cfg.edge_resolution * cfg.edge_margin
 
 
-def _edge_limits(cfg: CBiRRTConfig) -> tuple[int, ...]:
-  """Static edge sizes (segments) the batched edge check chooses from."""
-  limits = [math.ceil(1.5 * cfg.step / _spacing(cfg))]
-  while limits[-1] < cfg.max_edge_segments:
-    limits.append(2 * limits[-1])
-  return tuple(limits[:-1]) + (cfg.max_edge_segments,)
+def _edge_chunk(cfg: CBiRRTConfig) -> int:
+  """Interior points the planning-time edge check evaluates per round: a step of
+  up to 1.5 ``step`` (nearly all of them) needs one round."""
+  return max(1, min(math.ceil(1.5 * cfg.step / _spacing(cfg)), cfg.max_edge_segments) - 1)
 
 
 class _Step(NamedTuple):
@@ -341,8 +339,8 @@ class _Step(NamedTuple):
 def _propose(fns: ConstrainedFns, cfg: CBiRRTConfig, x: jax.Array,
              target: jax.Array, target_on: jax.Array, params: Any,
              lower: jax.Array, upper: jax.Array, latent: jax.Array | None = None
-             ) -> tuple[_Step, jax.Array]:
-  """x (W,), target (W,), target_on () -> (step toward target, edge segments ()).
+             ) -> _Step:
+  """x (W,), target (W,), target_on () -> step toward target.
 
   Everything but the edge check (``_with_edge``): a step of at most ``step``,
   projected (or landing on an on-manifold target within one step), making
@@ -395,8 +393,7 @@ def _propose(fns: ConstrainedFns, cfg: CBiRRTConfig, x: jax.Array,
   x_new = jnp.where(there, x, x_new)
   ok |= there
   close = gap(x_new) <= cfg.reach_eps
-  segments = jnp.where(ok & ~there, jnp.ceil(length / _spacing(cfg)), 1)
-  return _Step(q=x_new, ok=ok, reached=ok & close, moved=ok & ~there), segments
+  return _Step(q=x_new, ok=ok, reached=ok & close, moved=ok & ~there)
 
 
 def _with_edge(step: _Step, edge_ok: jax.Array) -> _Step:
@@ -407,36 +404,59 @@ def _with_edge(step: _Step, edge_ok: jax.Array) -> _Step:
 
 def _edge_ok(fns: ConstrainedFns, cfg: CBiRRTConfig, qa: jax.Array, qb: jax.Array,
              params: Any, lower: jax.Array, upper: jax.Array,
-             edge: jax.Array) -> jax.Array:
-  """The planning-time edge verdict () with ``_edge_limits(cfg)[edge]`` segments.
+             active: jax.Array | bool = True) -> jax.Array:
+  """The planning-time edge verdict () of qa -> qb: ``_edge``'s (strict slack, up
+  to ``max_edge_segments``) on the same points, evaluated ``_edge_chunk(cfg)``
+  interior points per round of a while loop that stops at the edge's end or its
+  first failure.
 
-  ``edge`` must be the same for the whole batch (a batch-wide bucket of the
-  longest step, see ``_tick``): under vmap the switch then stays one branch.
+  One copy of the projection and point checks in the program (a switch over
+  static edge sizes held one per size, the bulk of the compile time), and under
+  vmap a round costs what a typical step needs; a long edge takes a few rounds.
+  ``active`` False: no rounds, verdict False (a finished problem of a batch
+  must not keep the loop going).
   """
-  branches = [
-      functools.partial(_edge, fns, cfg, slack=_STRICT, max_segments=m)
-      for m in _edge_limits(cfg)]
-  return jax.lax.switch(edge, [lambda *a, f=f: f(*a)[2] for f in branches],
-                        qa, qb, params, lower, upper)
+  chunk, most = _edge_chunk(cfg), cfg.max_edge_segments
+  need = jnp.ceil(jnp.linalg.norm(qb - qa) / _spacing(cfg))
+  segments = jnp.clip(need, 1, most).astype(jnp.int32)
+  bound = _STRICT * cfg.edge_resolution
+
+  def body(c):
+    r, prev, ok = c
+    k = 1 + r * chunk + jnp.arange(chunk)
+    t = (k / segments).astype(qa.dtype)
+    projected, proj_ok = jax.vmap(lambda q: fns.project(q, params))(qa + t[:, None] * (qb - qa))
+    interior = k < segments
+    points = jnp.where(interior[:, None], projected, qb)
+    point_ok = jax.vmap(
+        lambda q: _point_ok(fns, cfg, q, params, lower, upper, _STRICT))(points)
+    gaps = jnp.linalg.norm(jnp.diff(jnp.concatenate([prev[None], points]), axis=0), axis=-1)
+    ok &= jnp.all((jnp.asarray(proj_ok, bool) & point_ok) | ~interior) & jnp.all(gaps <= bound)
+    return r + 1, points[-1], ok
+
+  _, last, ok = jax.lax.while_loop(
+      lambda c: c[2] & (1 + c[0] * chunk < segments), body,
+      (jnp.int32(0), qa, (need <= most) & active))
+  return ok & (jnp.linalg.norm(qb - last) <= bound)
 
 
 def _step(fns: ConstrainedFns, cfg: CBiRRTConfig, q: jax.Array, target: jax.Array,
           target_on: jax.Array, params: Any, lower: jax.Array,
           upper: jax.Array) -> _Step:
   """q (n,), target (n,), target_on () -> one checked constrained step toward target."""
-  step, _ = _propose(fns, cfg, q, target, target_on, params, lower, upper)
+  step = _propose(fns, cfg, q, target, target_on, params, lower, upper)
   return _with_edge(
       step, _edge(fns, cfg, q, step.q, params, lower, upper, _STRICT)[2])
 
 
 # ----------------------------------------------------------- state machine ---
 #
-# A tick is three per-problem phases with a batch-wide reduction between
-# them, so that two costs scale with what the batch needs rather than with
-# their static bounds: the nearest-node search covers only the slots filled in
-# the largest tree being searched, and the edge check only the segments of the
-# longest edge being checked (lax.switch over static sizes, index shared by the
-# batch). Results do not depend on the choice: every size is large enough.
+# A tick is three per-problem phases with a batch-wide reduction after the
+# first, so that the nearest-node search covers only the slots filled in the
+# largest tree being searched (lax.switch over static sizes, index shared by
+# the batch), not its capacity; the edge check runs rounds of a few points
+# while any edge of the batch needs them (``_edge_ok``). Results do not depend
+# on either: every size is large enough.
 
 
 def _init(fns: ConstrainedFns, cfg: CBiRRTConfig, start: jax.Array,
@@ -522,28 +542,24 @@ def _begin(fns: ConstrainedFns, cfg: CBiRRTConfig, s: PlanState, params: Any,
 
 
 def _propose_tick(fns: ConstrainedFns, cfg: CBiRRTConfig, s: PlanState,
-                  params: Any, lower: jax.Array, upper: jax.Array
-                  ) -> tuple[_Step, jax.Array]:
+                  params: Any, lower: jax.Array, upper: jax.Array) -> _Step:
   """Tick phase 2: the current extension's next step, before its edge check."""
   x = s.trees.nodes[s.grow, s.cur]
-  step, segments = _propose(fns, cfg, x, s.target, s.target_on, params, lower, upper,
-                            latent=s.latent)
-  return step, jnp.where(s.status == Status.TIMEOUT, segments, 1)
+  return _propose(fns, cfg, x, s.target, s.target_on, params, lower, upper,
+                  latent=s.latent)
 
 
 def _commit(fns: ConstrainedFns, cfg: CBiRRTConfig, s: PlanState, step: _Step,
-            params: Any, lower: jax.Array, upper: jax.Array,
-            edge: jax.Array) -> PlanState:
+            params: Any, lower: jax.Array, upper: jax.Array) -> PlanState:
   """Tick phase 3: edge check, node insertion, end of extension, joining.
 
-  Checks the step's edge with at most ``_edge_limits(cfg)[edge]`` segments,
-  adds the node, ends the extension where due and joins the trees where
-  CONNECT reached its target.
+  Checks the step's edge, adds the node, ends the extension where due and
+  joins the trees where CONNECT reached its target.
   """
   active = s.status == Status.TIMEOUT
   q = _q(fns, s.trees.nodes[s.grow, s.cur])
-  step = _with_edge(step, _edge_ok(fns, cfg, q, _q(fns, step.q), params, lower,
-                                   upper, edge))
+  step = _with_edge(step, _edge_ok(fns, cfg, q, _q(fns, step.q), params, lower, upper,
+                                   active))
   is_ext = s.phase == _EXTEND
   joined = ~is_ext & step.reached  # CONNECT reached the other tree's node
   want = active & step.moved & ~joined
@@ -575,13 +591,8 @@ def _tick(fns: ConstrainedFns, cfg: CBiRRTConfig, params_axes: Any,
   search = _bucket(tree_lib.search_limits(cfg.capacity), largest)
   s = vmap(_begin, 0, params_axes, None, None, 0, None)(
       s, params, lower, upper, max_iters, search)
-  step, segments = vmap(_propose_tick, 0, params_axes, None, None)(
-      s, params, lower, upper)
-  # +1: a float rounding apart from edge_points' own count must not pick a
-  # size too small (that would make the verdict depend on the batch).
-  edge = _bucket(_edge_limits(cfg), jnp.max(segments) + 1)
-  return vmap(_commit, 0, 0, params_axes, None, None, None)(
-      s, step, params, lower, upper, edge)
+  step = vmap(_propose_tick, 0, params_axes, None, None)(s, params, lower, upper)
+  return vmap(_commit, 0, 0, params_axes, None, None)(s, step, params, lower, upper)
 
 
 def _bucket(limits: tuple[int, ...], need: jax.Array) -> jax.Array:
@@ -598,10 +609,7 @@ def _steer_batch(fns: ConstrainedFns, cfg: CBiRRTConfig, params_axes: Any,
 
   Repeats checked constrained steps from q_from toward q_to (at most
   ``max_extend_steps``), keeping the points that moved and stopping a row at
-  the first step that fails or reaches q_to. Like ``_tick``, every step sizes
-  its edge checks by the longest step in the batch (most steps need the
-  smallest of ``_edge_limits``, not the ``lam * step`` bound); the verdicts do
-  not depend on that choice.
+  the first step that fails or reaches q_to (edge checks as in ``_tick``).
   """
   num = cfg.max_extend_steps
   rows = jnp.arange(q_from.shape[0])
@@ -610,14 +618,13 @@ def _steer_batch(fns: ConstrainedFns, cfg: CBiRRTConfig, params_axes: Any,
       lambda q, t, p: _propose(fns, cfg, q, t, jnp.bool_(True), p, lower, upper),
       in_axes=(0, 0, params_axes))
   check = jax.vmap(
-      lambda q, qn, p, e: _edge_ok(fns, cfg, q, qn, p, lower, upper, e),
-      in_axes=(0, 0, params_axes, None))
+      lambda q, qn, p, a: _edge_ok(fns, cfg, q, qn, p, lower, upper, a),
+      in_axes=(0, 0, params_axes, 0))
 
   def body(c):
     k, q, active, reached, seg = c
-    step, segments = propose(q, q_to, params)
-    edge = _bucket(_edge_limits(cfg), jnp.max(jnp.where(active, segments, 1)) + 1)
-    step = _with_edge(step, check(q, step.q, params, edge))
+    step = propose(q, q_to, params)
+    step = _with_edge(step, check(q, step.q, params, active))
     keep = active & step.moved & ~step.reached
     seg = seg.at[rows, jnp.where(keep, k, num)].set(step.q, mode="drop")
     reached = jnp.where(active, step.reached, reached)
