@@ -89,8 +89,8 @@ def _step_inputs():
 
 def test_latent_step_moves_the_code_by_the_chart_step():
   q, tq, x, target, scene = _step_inputs()
-  step, _ = cbirrt._propose(LATLON, CFG, x, target, jnp.bool_(True), scene, -LIM3, LIM3,
-                            latent=jnp.bool_(True))
+  step = cbirrt._propose(LATLON, CFG, x, target, jnp.bool_(True), scene, -LIM3, LIM3,
+                         latent=jnp.bool_(True))
   z, tz = np.asarray(_latlon(q), np.float64), np.asarray(_latlon(tq), np.float64)
   want_z = z + 0.1 * (tz - z) / np.linalg.norm(tz - z)
   lat, lon = want_z
@@ -102,17 +102,16 @@ def test_latent_step_moves_the_code_by_the_chart_step():
 
 def test_joint_space_jump_is_cbirrts_step_and_landing_is_exact():
   q, tq, x, target, scene = _step_inputs()
-  jump, segments = cbirrt._propose(LATLON, CFG, x, target, jnp.bool_(True), scene,
-                                   -LIM3, LIM3, latent=jnp.bool_(False))
-  plain, plain_segments = cbirrt._propose(toy.SPHERE, CFG, q, tq, jnp.bool_(True), scene,
-                                          -LIM3, LIM3)
+  jump = cbirrt._propose(LATLON, CFG, x, target, jnp.bool_(True), scene,
+                         -LIM3, LIM3, latent=jnp.bool_(False))
+  plain = cbirrt._propose(toy.SPHERE, CFG, q, tq, jnp.bool_(True), scene, -LIM3, LIM3)
   np.testing.assert_array_equal(np.asarray(jump.q[:3]), np.asarray(plain.q))
   np.testing.assert_allclose(np.asarray(jump.q[3:]), np.asarray(_latlon(plain.q)), atol=1e-6)
-  assert bool(jump.ok) == bool(plain.ok) and int(segments) == int(plain_segments)
+  assert bool(jump.ok) == bool(plain.ok) and bool(jump.moved) == bool(plain.moved)
   # Within one latent step of an on-manifold target (a tree node): land on it exactly.
   near = jnp.concatenate([toy.sphere_point(0.55, 0.25), _latlon(toy.sphere_point(0.55, 0.25))])
-  land, _ = cbirrt._propose(LATLON, CFG, x, near, jnp.bool_(True), scene, -LIM3, LIM3,
-                            latent=jnp.bool_(True))
+  land = cbirrt._propose(LATLON, CFG, x, near, jnp.bool_(True), scene, -LIM3, LIM3,
+                         latent=jnp.bool_(True))
   assert bool(land.reached)
   np.testing.assert_array_equal(np.asarray(land.q), np.asarray(near))
 
