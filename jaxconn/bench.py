@@ -34,7 +34,10 @@ query's time is the batch's elapsed time until the end of the chunk (about
 time is its time inside the batch, not its time alone; with fewer queries
 running late in a batch each gets a larger share. Path post-processing
 (shortcutting, densification, re-validation) is excluded and recorded per
-batch.
+batch. ``--lanes K`` runs K independent searches of every query side by side
+(``cbirrt.plan(lanes=K)``, recorded in the settings): the query's time is its
+first lane's, for the latency of one query on a device that one search leaves
+idle (on a CPU, K lanes cost K times the work).
 
 Outputs under ``--out`` (default results/):
 
