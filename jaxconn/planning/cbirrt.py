@@ -1092,8 +1092,8 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
     paths, win_status = _postprocess(
         static, compiled, _take_rows(state, jnp.asarray(win)),
         _take(params, win, params_axes), lower, upper, status[win])
-    status = np.where(_query_status(status[:num], lanes) == Status.SOLVED, win_status,
-                      _query_status(status[:num], lanes))
+    by_query = _query_status(status[:num], lanes)
+    status = np.where(by_query == Status.SOLVED, win_status, by_query)
     time_s, tree_sizes = time_s[win], tree_sizes[win]
     iterations = iterations.reshape(-1, lanes).sum(1)
     steps = steps.reshape(-1, lanes).sum(1)
