@@ -886,14 +886,6 @@ def _lane_keys(keys: jax.Array, lanes: int) -> jax.Array:
   return jnp.concatenate([keys[:, None], more], axis=1).reshape(-1, keys.shape[-1])
 
 
-def _repeat_rows(tree: Any, lanes: int, params_axes: Any = 0) -> Any:
-  """Batched leaves (B, ...) -> (B * K, ...), each row repeated K times in place."""
-  rep = lambda x: jnp.repeat(jnp.asarray(x), lanes, axis=0)
-  return jax.tree.map(
-      lambda ax, sub: sub if ax is None else jax.tree.map(rep, sub),
-      params_axes, tree, is_leaf=lambda x: x is None)
-
-
 def _row_query(rows: int, num: int, lanes: int) -> np.ndarray:
   """-> query index of each of ``rows`` batch rows (padding rows copy row num - 1)."""
   return np.minimum(np.arange(rows), num - 1) // lanes
@@ -1006,8 +998,9 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
     raise ValueError(f"lanes must be an integer >= 1 (searches per problem), got {lanes!r}")
   lanes, queries = int(lanes), num
   if lanes > 1:
-    starts, goals, budget = _repeat_rows((starts, goals, budget), lanes)
-    params = _repeat_rows(params, lanes, params_axes)
+    rows = np.repeat(np.arange(num), lanes)  # each query's row K times, in place
+    starts, goals, budget = _take((starts, goals, budget), rows, 0)
+    params = _take(params, rows, params_axes)
     keys, num = _lane_keys(keys, lanes), num * lanes
   static = (fns, cfg, params_axes)
   mesh = sharding.batch_mesh() if mesh is None else mesh
