@@ -2,7 +2,14 @@
 
 import os
 
-os.environ.setdefault("XLA_FLAGS", "--xla_cpu_multi_thread_eigen=false")
+# The suite is compile-bound (small batches, many distinct programs). LLVM's optimisation level 0
+# cuts XLA:CPU compile time and so the suite's wall time (12.3 against 15.1 min on the 2-core CPU,
+# same day; user time 22.7 against 28.4 min). The machine code is slower and may round
+# differently (e.g. fewer fused multiply-adds); no test tolerance was loosened for it. Benchmarks
+# never set it. Flags already in XLA_FLAGS are kept.
+_FLAGS = {"--xla_cpu_multi_thread_eigen": "false", "--xla_backend_optimization_level": "0"}
+_xla = os.environ.get("XLA_FLAGS", "")
+os.environ["XLA_FLAGS"] = " ".join([_xla] + [f"{k}={v}" for k, v in _FLAGS.items() if k not in _xla]).strip()
 
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
