@@ -4,9 +4,10 @@
 
 Benchmark runs copy scene MJCFs and earlier paths into each output folder. The device tool
 carries at most 64 MiB of working tree and carries a symbolic link as a link, so duplicates are
-replaced by relative symlinks to one copy. That copy is one an existing link already points at,
-if there is one, otherwise the first by path. Only files git tracks or would track (not ignored)
-are considered. Run it before committing new results.
+replaced by relative symlinks to one copy. That copy is, in this order of preference: one an
+existing link already points at; one git already tracks as a regular file (so that committed
+files stay files and the new copies link to them); the first by path. Only files git tracks or
+would track (not ignored) are considered. Run it before committing new results.
 """
 from __future__ import annotations
 
@@ -25,6 +26,10 @@ def link_duplicates(folders=("results",), root: str | os.PathLike = ".") -> tupl
                         "--", *folders], cwd=root, capture_output=True, check=True).stdout
   names = sorted({n for n in out.decode().split("\0") if n})
   full = {n: os.path.join(root, n) for n in names}
+  staged = subprocess.run(["git", "ls-files", "-z", "--stage", "--", *folders], cwd=root,
+                          capture_output=True, check=True).stdout
+  tracked_files = {e.split("\t", 1)[1] for e in staged.decode().split("\0")
+                   if e and not e.startswith("120000 ")}  # mode 120000: a symlink
   targets = {os.path.normpath(os.path.join(os.path.dirname(n), os.readlink(full[n])))
              for n in names if os.path.islink(full[n])}
   groups = collections.defaultdict(list)
@@ -36,7 +41,8 @@ def link_duplicates(folders=("results",), root: str | os.PathLike = ".") -> tupl
   for paths in groups.values():
     if len(paths) < 2:
       continue
-    keep = next((p for p in paths if p in targets), paths[0])
+    keep = next((p for p in paths if p in targets),
+                next((p for p in paths if p in tracked_files), paths[0]))
     for p in paths:
       if p == keep:
         continue

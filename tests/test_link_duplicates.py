@@ -39,3 +39,18 @@ def test_duplicates_become_relative_links_to_one_copy(tmp_path):
   assert ld.link_duplicates(["results"], root=tmp_path)[0] == 1
   assert (tmp_path / "results/0/scene.xml").resolve() == keep.resolve()
   assert ld.link_duplicates(["results"], root=tmp_path) == (0, 0)
+
+
+def test_a_tracked_file_stays_a_file_and_new_copies_link_to_it(tmp_path):
+  # Session 28: new results under results/a_new sorted before the committed results/z_old, and
+  # the committed files became links into the new folder. A tracked regular file is preferred.
+  _git(tmp_path, "init", "-q")
+  for name in ("results/z_old/scene.xml", "results/a_new/scene.xml", "results/b_new/scene.xml"):
+    (tmp_path / name).parent.mkdir(parents=True, exist_ok=True)
+    (tmp_path / name).write_text("<mujoco/>")
+  _git(tmp_path, "add", "results/z_old")
+  assert ld.link_duplicates(["results"], root=tmp_path)[0] == 2
+  old = tmp_path / "results/z_old/scene.xml"
+  assert not old.is_symlink()
+  for name in ("results/a_new/scene.xml", "results/b_new/scene.xml"):
+    assert (tmp_path / name).is_symlink() and (tmp_path / name).resolve() == old.resolve()
