@@ -1032,6 +1032,10 @@ def main(argv: Sequence[str] | None = None) -> int:
                  help="latent planner: longest step in the latent space")
   p.add_argument("--jump-prob", type=float, default=LATENT_DEFAULTS["jump_prob"],
                  help="latent planner: probability an extension steers in joint space")
+  p.add_argument("--latent-sample-scale", type=positive(float),
+                 default=LATENT_DEFAULTS["sample_scale"],
+                 help="latent planner: random targets z ~ N(0, scale^2 I); above 1 reaches "
+                      "the prior's tails, where long detours lie (results/cpu_v2/README.md)")
   p.add_argument("--batch-scenes", type=int, default=0,
                  help="scenes per batched plan call (0: all in one); a call holds these "
                  "scenes' queries of every --strategy given (for one query at a time "
@@ -1070,7 +1074,8 @@ def main(argv: Sequence[str] | None = None) -> int:
                  capacity=args.capacity, max_capacity=args.max_capacity,
                  progress=not args.no_progress,
                  scenes_path=args.scenes_path, lanes=args.lanes,
-                 latent={"step": args.latent_step, "jump_prob": args.jump_prob})
+                 latent={"step": args.latent_step, "jump_prob": args.jump_prob,
+                         "sample_scale": args.latent_sample_scale})
       except BenchError as e:
         raise SystemExit(f"jaxconn.bench: {e}") from e
   for path in write_tables(args.out, args.planner):

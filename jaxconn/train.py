@@ -28,8 +28,11 @@ it is a different subset every epoch).
 from __future__ import annotations
 
 import functools
+import hashlib
+import importlib.metadata
 import json
 import pathlib
+import platform
 import shutil
 import sys
 import time
@@ -567,11 +570,38 @@ def _evaluate(config, workdir, state, q, y, scales, labelset, dataset, rows,
       "knn_agreement_joint": _knn_agreement(
           (q[sub] - norm["encoder"]["mean"]) / norm["encoder"]["std"], ys),
       "device": str(jax.devices()[0]),
+      "provenance": _provenance(q, y, fm),
   }
   if config.task == "swissroll":
     summary.update(_swissroll_report(config, dataset, labelset, scales))
   _write_text(workdir / _SUMMARY, json.dumps(summary, indent=2))
   return summary
+
+
+def _provenance(q, y, fm) -> dict[str, Any]:
+  """Digests of each stage's output and the versions that made them.
+
+  Two runs of the same config and seed give the same model only where the libraries agree;
+  when two models differ, comparing these names the first stage that did (the dataset: the
+  kinematics / IK, the labels: UMAP / HDBSCAN, or the training itself).
+  """
+  versions = {}
+  for dist in ("jax", "jaxlib", "flax", "optax", "orbax-checkpoint", "mujoco", "mujoco-mjx",
+               "numpy", "umap-learn", "hdbscan", "pynndescent", "numba", "scikit-learn"):
+    try:
+      versions[dist] = importlib.metadata.version(dist)
+    except importlib.metadata.PackageNotFoundError:
+      versions[dist] = None
+  versions["python"] = platform.python_version()
+  return {
+      # the dataset manifest's digest (jaxconn.data): float32 q, C order
+      "dataset_sha256": hashlib.sha256(
+          np.ascontiguousarray(q, np.float32).tobytes()).hexdigest(),
+      "labels_sha256": hashlib.sha256(
+          np.ascontiguousarray(y, np.int32).tobytes()).hexdigest(),
+      "model_sha256": fm.header["payload_sha256"],
+      "versions": versions,
+  }
 
 
 def _swissroll_report(config, dataset, labelset, scales) -> dict[str, Any]:

@@ -125,6 +125,9 @@ def test_chart_of_the_wrong_size_is_refused():
   with pytest.raises(ValueError, match="jump_prob"):
     cbirrt.plan(sphere_fns(jump_prob=2.0), CFG, starts, goals, scene, -LIM3, LIM3,
                 jax.random.key(0))
+  with pytest.raises(ValueError, match="sample_scale=0.0"):
+    cbirrt.plan(sphere_fns(sample_scale=0.0), CFG, starts, goals, scene, -LIM3, LIM3,
+                jax.random.key(0))
 
 
 # ------------------------------------------------------------------ model ---
@@ -245,13 +248,16 @@ def test_bench_latent_planner_records_and_tables(tmp_path, fo_dataset):
   scenes = stand_in_scenes("fixed_orientation", num=2)
   bench.run_task("fixed_orientation", strategies=("joint",), planner="latent", num_scenes=2,
                  time_limit=1.0, out=tmp_path / "out", checkpoint=str(run), scenes=scenes,
-                 check=0, progress=False, plan_fn=fake_plan, latent={"jump_prob": 0.25})
+                 check=0, progress=False, plan_fn=fake_plan,
+                 latent={"jump_prob": 0.25, "sample_scale": 1.5})
   assert got and got[0].chart is not None and got[0].chart.jump_prob == 0.25
+  assert got[0].chart.sample_scale == 1.5
   assert got[0].chart.dim == 5 and got[0].chart.step == 0.1
   rec = json.loads(bench.record_path(tmp_path / "out", "fixed_orientation", "latent",
                                      "joint").read_text())
   assert rec["planner"] == "latent" and rec["settings"]["latent"]["jump_prob"] == 0.25
   assert rec["settings"]["latent"]["latent_dim"] == 5
+  assert rec["settings"]["latent"]["sample_scale"] == 1.5
   written = bench.write_tables(tmp_path / "out", "latent")
   assert [p.name for p in written] == ["table1_latent.md", "success_rates_latent.png"]
   table = written[0].read_text()

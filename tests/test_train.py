@@ -1,5 +1,6 @@
 """End-to-end training on a toy manifold; augmentation; resume semantics."""
 
+import hashlib
 import json
 import pathlib
 import sys
@@ -75,6 +76,12 @@ def test_files_and_loss(reference_run):
   assert sorted(int(p.name) for p in (workdir / "checkpoints").iterdir()
                 if p.name.isdigit()) == [4, 6]
   assert json.loads((workdir / "summary.json").read_text()) == summary
+  # Provenance: digests of the dataset, the labels and the model, computed here independently.
+  prov = summary["provenance"]
+  assert prov["dataset_sha256"] == hashlib.sha256(DATASET["q"].astype(np.float32).tobytes()).hexdigest()
+  assert prov["labels_sha256"] == hashlib.sha256(LABELS.astype(np.int32).tobytes()).hexdigest()
+  assert prov["model_sha256"] == _params_digest(workdir)
+  assert prov["versions"]["jax"] == jax.__version__ and prov["versions"]["numpy"] == np.__version__
   # The exported model is usable on its own.
   fm = query.FeatureModel.load(workdir)
   assert fm.embed(DATASET["q"][:3]).shape == (3, 8)

@@ -863,9 +863,10 @@ def _check_chart(chart: LatentChart, n: int, dtype) -> None:
         f"LatentChart(dim={chart.dim}): encode maps (n,)=({n},) to {z.shape} and "
         f"decode maps ({chart.dim},) to {q.shape}; they must give ({chart.dim},) "
         f"and ({n},): build the chart from a model of this task")
-  if not 0.0 <= chart.jump_prob <= 1.0 or chart.step <= 0:
-    raise ValueError(f"LatentChart: need 0 <= jump_prob <= 1 and step > 0, got "
-                     f"jump_prob={chart.jump_prob}, step={chart.step}")
+  if not (0.0 <= chart.jump_prob <= 1.0 and chart.step > 0 and chart.sample_scale > 0):
+    raise ValueError(f"LatentChart: need 0 <= jump_prob <= 1, step > 0 and sample_scale > 0, "
+                     f"got jump_prob={chart.jump_prob}, step={chart.step}, "
+                     f"sample_scale={chart.sample_scale}")
 
 # ------------------------------------------------------------------ lanes ---
 #
