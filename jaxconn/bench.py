@@ -1035,7 +1035,7 @@ def main(argv: Sequence[str] | None = None) -> int:
   p.add_argument("--latent-sample-scale", type=positive(float),
                  default=LATENT_DEFAULTS["sample_scale"],
                  help="latent planner: random targets z ~ N(0, scale^2 I); above 1 reaches "
-                      "the prior's tails, where long detours lie (results/cpu_v2/README.md)")
+                      "the prior's tails, where long detours lie (results/cpu_fo_latent_scale/)")
   p.add_argument("--batch-scenes", type=int, default=0,
                  help="scenes per batched plan call (0: all in one); a call holds these "
                  "scenes' queries of every --strategy given (for one query at a time "
