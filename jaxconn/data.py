@@ -234,15 +234,15 @@ def load_dataset(path: str | os.PathLike) -> dict[str, Any]:
   return {"q": q, "nullspace": ns, "manifest": manifest}
 
 
-def versions() -> dict:
-  import mujoco
-  out = {"python": platform.python_version(), "jax": jax.__version__, "numpy": np.__version__,
-         "mujoco": mujoco.__version__}
-  try:
-    from importlib.metadata import version
-    out["mujoco-mjx"] = version("mujoco-mjx")
-  except Exception:  # pragma: no cover
-    pass
+def versions(dists=("jax", "numpy", "mujoco", "mujoco-mjx")) -> dict:
+  """{"python": ..., dist: installed version or None} for the distributions ``dists``."""
+  from importlib.metadata import PackageNotFoundError, version
+  out = {"python": platform.python_version()}
+  for dist in dists:
+    try:
+      out[dist] = version(dist)
+    except PackageNotFoundError:
+      out[dist] = None
   return out
 
 

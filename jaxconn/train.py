@@ -29,10 +29,8 @@ from __future__ import annotations
 
 import functools
 import hashlib
-import importlib.metadata
 import json
 import pathlib
-import platform
 import shutil
 import sys
 import time
@@ -585,14 +583,10 @@ def _provenance(q, y, fm) -> dict[str, Any]:
   when two models differ, comparing these names the first stage that did (the dataset: the
   kinematics / IK, the labels: UMAP / HDBSCAN, or the training itself).
   """
-  versions = {}
-  for dist in ("jax", "jaxlib", "flax", "optax", "orbax-checkpoint", "mujoco", "mujoco-mjx",
-               "numpy", "umap-learn", "hdbscan", "pynndescent", "numba", "scikit-learn"):
-    try:
-      versions[dist] = importlib.metadata.version(dist)
-    except importlib.metadata.PackageNotFoundError:
-      versions[dist] = None
-  versions["python"] = platform.python_version()
+  from jaxconn import data  # pylint: disable=g-import-not-at-top
+  versions = data.versions(("jax", "jaxlib", "flax", "optax", "orbax-checkpoint", "mujoco",
+                            "mujoco-mjx", "numpy", "umap-learn", "hdbscan", "pynndescent",
+                            "numba", "scikit-learn"))
   return {
       # the dataset manifest's digest (jaxconn.data): float32 q, C order
       "dataset_sha256": hashlib.sha256(
