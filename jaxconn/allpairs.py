@@ -259,8 +259,8 @@ def run(task_name: str, *, num_scenes: int = 10, time_limit: float = 10.0,
   from jaxconn.planning import cbirrt
   from jaxconn.planning import tasks as ptasks
 
-  if task_name not in bench.ALL_TASKS:
-    raise AllPairsError(f"unknown task {task_name!r}; valid: {', '.join(bench.ALL_TASKS)}")
+  if task_name not in tasks.list_tasks():
+    raise AllPairsError(f"unknown task {task_name!r}; valid: {', '.join(tasks.list_tasks())}")
   if num_scenes < 1 or time_limit <= 0 or max_candidates < 0 or batch_scenes < 0:
     raise AllPairsError("need --scenes >= 1, --time-limit > 0, --max-candidates >= 0 "
                         "and --batch-scenes >= 0")
@@ -578,7 +578,7 @@ def main(argv: Sequence[str] | None = None) -> int:
   p = argparse.ArgumentParser(prog="python -m jaxconn.allpairs",
                               description=__doc__.split("\n\n")[0],
                               formatter_class=argparse.RawDescriptionHelpFormatter)
-  p.add_argument("--task", required=True, help=f"one of {', '.join(bench.ALL_TASKS)}")
+  p.add_argument("--task", required=True, help=f"one of {', '.join(bench.ALL_TASKS)} or a registered task")
   p.add_argument("--scenes", type=int, default=10, help="first N scenes")
   p.add_argument("--time-limit", type=float, default=10.0,
                  help="seconds = wall clock of each batched search")

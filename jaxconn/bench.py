@@ -394,12 +394,19 @@ def ensure_model(task_name: str, checkpoint: str, train_arg: str | None,
     from jaxconn import config_utils, train
     spec = f"{task_name}.py" + (f":{train_arg}" if train_arg else "")
     workdir = bundle.parent
+    try:
+      config = config_utils.load_config(spec)
+    except ValueError as e:
+      raise BenchError(
+          f"no model bundle at {bundle}, and no packaged config {spec} to train one with ({e}); "
+          f"train it yourself, python -m jaxconn.train --config YOUR_CONFIG.py --workdir "
+          f"{workdir}, then run the benchmark again (--checkpoint {workdir})") from e
     log(f"[bench] no model bundle at {bundle}: training one first with "
         f"--config {spec} into {workdir} (the config's estimate: "
         f"{_config_estimate(spec)})")
     t0 = time.perf_counter()
     try:
-      train.train_and_evaluate(config_utils.load_config(spec), workdir)
+      train.train_and_evaluate(config, workdir)
     except (train.CheckpointError, FloatingPointError) as e:
       raise BenchError(
           f"training the {task_name} model in {workdir} failed: {e} (the benchmark trains "
@@ -779,7 +786,7 @@ def _ordering_lines(present: Sequence[str], recs: dict) -> list[str]:
       else:
         verdict = (f"{a} < {b} by {c['only_b'] - c['only_a']}; "
                    + ("significant at 5 %" if c["p"] < 0.05 else "within chance (p >= 0.05)"))
-      rows.append(f"| {TASK_NAMES[t]} | {a} vs {b} | {c['scenes']} | {c['only_a']} | "
+      rows.append(f"| {task_title(t)} | {a} vs {b} | {c['scenes']} | {c['only_a']} | "
                   f"{c['only_b']} | {c['both']} | {c['neither']} | {c['p']:.3g} | {verdict} |")
   if not rows:
     return []
@@ -804,7 +811,8 @@ def _fmt(mean, std):
 
 
 def write_tables(out: str | os.PathLike = "results", planner: str = "cbirrt") -> list[pathlib.Path]:
-  """Writes table1.md (Panda), table2.md (Tocabi) and success_rates.png from the records.
+  """Writes table1.md (Panda), table2.md (Tocabi), table_registered.md (the tasks of
+  `jaxconn.tasks.register_task`) and success_rates.png from the records.
 
   Records of a ``PEER_PLANNERS`` planner in ``out`` (e.g. bench/peers/
   ompl_rrtconnect.py's "ompl") add its time and success columns to the table.
@@ -817,15 +825,18 @@ def write_tables(out: str | os.PathLike = "results", planner: str = "cbirrt") ->
   paper, suffix = PAPER.get(planner, PAPER_CBIRRT), "" if planner == "cbirrt" else f"_{planner}"
   paper_name = "Latent Motion" if planner == "latent" else "CBiRRT"
   written = []
+  own = tuple(sorted({t for r in [recs, *peers.values()] for t in r} - set(ALL_TASKS)))
   for name, task_list, title in (
       (f"table1{suffix}.md", PANDA_TASKS, "Table I: Franka Panda"),
-      (f"table2{suffix}.md", TOCABI_TASKS, "Table II: Tocabi")):
+      (f"table2{suffix}.md", TOCABI_TASKS, "Table II: Tocabi"),
+      (f"table_registered{suffix}.md", own, "Registered tasks (jaxconn.tasks.register_task)")):
     # tasks with our records, then (CBiRRT cells empty) tasks only a peer ran
     present = [t for t in task_list if t in recs or (recs and any(t in r for r in peers.values()))]
     if not present:
       continue
     cols = [p for p, r in peers.items() if any(t in r for t in present)]
-    lines = [f"# {title} — start/goal selection with {planner_title(planner)} (ours vs paper)", ""]
+    vs = "" if task_list is own else " (ours vs paper)"
+    lines = [f"# {title} — start/goal selection with {planner_title(planner)}{vs}", ""]
     for t in present:
       lines += [_settings_line(t, recs[t], planner)] if t in recs else []
       lines += [_settings_line(t, peers[p][t], p) for p in cols if t in peers[p]]
@@ -858,7 +869,7 @@ def write_tables(out: str | os.PathLike = "results", planner: str = "cbirrt") ->
           peer_cells += ("- | - | " if pst is None else
                          f"{_fmt(pst['mean'], pst['std'])} | {_rate(pst)} "
                          f"(n {pst['n']}, check {pst['check_ok']}/{pst['checked']}) | ")
-        lines.append(f"| {TASK_NAMES[t]} | {STRATEGY_NAMES[s]} | {ours}{peer_cells}"
+        lines.append(f"| {task_title(t)} | {STRATEGY_NAMES[s]} | {ours}{peer_cells}"
                      f"{_fmt(pm, ps)} | {pr} |")
     lines += _ordering_lines(present, recs)
     path = out / name
@@ -909,7 +920,7 @@ def _bar_chart(out: pathlib.Path, recs, peers: dict | None = None,
   import matplotlib
   matplotlib.use("Agg")
   import matplotlib.pyplot as plt
-  present = [t for t in ALL_TASKS if t in recs]
+  present = [t for t in ALL_TASKS if t in recs] + sorted(set(recs) - set(ALL_TASKS))
   peers = {p: r for p, r in (peers or {}).items() if any(t in r for t in present)}
   series = [("ours", None)] + [(PEER_PLANNERS[p], p) for p in peers] + [("paper", "paper")]
   width = 0.8 / (len(STRATEGIES) * len(series))
@@ -946,6 +957,11 @@ def _bar_chart(out: pathlib.Path, recs, peers: dict | None = None,
                         lambda f: fig.savefig(f, dpi=120, format="png"), mode="wb")
   finally:
     plt.close(fig)
+
+
+def task_title(task: str) -> str:
+  """The task as the tables name it (the paper's title; a registered task's own name)."""
+  return TASK_NAMES.get(task, task)
 
 
 def planner_title(planner: str) -> str:
@@ -1056,7 +1072,8 @@ def main(argv: Sequence[str] | None = None) -> int:
   p.add_argument("--tables-only", action="store_true", help="only rewrite the tables")
   p.add_argument("--no-progress", action="store_true")
   args = p.parse_args(argv)
-  tasks_ = _csv(args.task, ALL_TASKS, "task")
+  from jaxconn import tasks as tasks_lib  # (imports the task plugins: $JAXCONN_TASKS)
+  tasks_ = _csv(args.task, tasks_lib.list_tasks(), "task")
   strategies = _csv(args.strategy, STRATEGIES, "strategy")
   if args.batch_scenes and args.batch_queries:
     p.error("give --batch-scenes or --batch-queries, not both")

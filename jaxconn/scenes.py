@@ -179,6 +179,39 @@ SCENE_SPECS = {
 }
 
 
+def check_scene_spec(spec: SceneSpec, task_name: str = "?") -> None:
+  """Raises ValueError naming the first unusable range of `spec` (for `register_task`)."""
+  where = f"scene spec of task {task_name!r}"
+
+  def vec(x, size, what):
+    v = np.asarray(x, float)
+    if v.shape != (size,) or not np.all(np.isfinite(v)):
+      raise ValueError(f"{where}: {what} must be {size} finite numbers, got {x!r}")
+    return v
+
+  if len(spec.places) < 2 or not all(isinstance(r, PoseRange) for r in spec.places):
+    raise ValueError(f"{where}: places must hold at least two PoseRange (start and goal are "
+                     "drawn from two different ones)")
+  for k, r in enumerate(spec.places):
+    lo, hi, yaw = vec(r.lo, 3, f"places[{k}].lo"), vec(r.hi, 3, f"places[{k}].hi"), vec(r.yaw, 2, f"places[{k}].yaw")
+    if np.any(lo > hi) or yaw[0] > yaw[1] or not (np.isfinite(r.tilt) and r.tilt >= 0):
+      raise ValueError(f"{where}: places[{k}] needs lo <= hi, yaw[0] <= yaw[1] and tilt >= 0")
+  if len(spec.obstacles) != tasks_lib.NUM_OBSTACLES or not all(isinstance(b, BoxRange) for b in spec.obstacles):
+    raise ValueError(f"{where}: obstacles must hold exactly {tasks_lib.NUM_OBSTACLES} BoxRange")
+  for k, b in enumerate(spec.obstacles):
+    if b.anchor not in _ANCHORS:
+      raise ValueError(f"{where}: obstacles[{k}].anchor {b.anchor!r} is not one of {', '.join(_ANCHORS)}")
+    lo, hi = vec(b.lo, 3, f"obstacles[{k}].lo"), vec(b.hi, 3, f"obstacles[{k}].hi")
+    hlo, hhi = vec(b.half_lo, 3, f"obstacles[{k}].half_lo"), vec(b.half_hi, 3, f"obstacles[{k}].half_hi")
+    if np.any(lo > hi) or np.any(hlo <= 0) or np.any(hlo > hhi):
+      raise ValueError(f"{where}: obstacles[{k}] needs lo <= hi and 0 < half_lo <= half_hi")
+  bm = np.asarray(spec.base_mat, float)
+  if bm.shape != (3, 3) or not np.allclose(bm @ bm.T, np.eye(3), atol=1e-6) or np.linalg.det(bm) < 0:
+    raise ValueError(f"{where}: base_mat must be a rotation matrix")
+  if not (isinstance(spec.max_iters, int) and spec.max_iters >= 1):
+    raise ValueError(f"{where}: max_iters must be a positive int, got {spec.max_iters!r}")
+
+
 # ---------------------------------------------------------------------------------------
 def _float32_within(q: np.ndarray, lower: np.ndarray, upper: np.ndarray) -> np.ndarray:
   """float32 copy of q inside the float64 limits (a limit's nearest float32 may lie outside)."""
@@ -448,7 +481,10 @@ def generate_scenes(task_name: str, num: int = 100, seed: int = 0, attempts: int
   attempts, max_iters, batch_scenes). `stats`, if given, receives counters and timings."""
   import jaxconn
   task = tasks_lib.get_task(task_name)
-  spec = SCENE_SPECS[task_name]
+  spec = SCENE_SPECS.get(task_name)
+  if spec is None:
+    raise ValueError(f"task {task_name!r} has no scene spec (where start / goal poses and obstacles "
+                     "go); register it with jaxconn.tasks.register_task(definition, scene_spec=SceneSpec(...))")
   max_iters = int(spec.max_iters if max_iters is None else max_iters)
   if num < 1 or attempts < MIN_CANDIDATES:
     raise ValueError(f"need num >= 1 and attempts >= {MIN_CANDIDATES}; got num={num}, attempts={attempts}")
@@ -541,10 +577,11 @@ def main(argv=None) -> None:
   p.add_argument("--out", default="results/scenes", help="output folder (<out>/<task>.npz and .json)")
   p.add_argument("--no-progress", action="store_true")
   a = p.parse_args(argv)
-  names = tasks_lib.list_tasks() if a.task == "all" else [a.task]
+  valid = [t for t in tasks_lib.list_tasks() if t in SCENE_SPECS]  # (loads the task plugins)
+  names = valid if a.task == "all" else [a.task]
   for name in names:
     if name not in SCENE_SPECS:
-      p.error(f"unknown task {name!r}; valid tasks: {', '.join(tasks_lib.list_tasks())}")
+      p.error(f"unknown task {name!r} or one without a scene spec; valid tasks: {', '.join(valid)}")
   for name in names:
     stats = {}
     attempts = a.attempts or 100
@@ -560,4 +597,7 @@ def main(argv=None) -> None:
 
 
 if __name__ == "__main__":
-  main(sys.argv[1:])
+  # Run the importable module's main, not this __main__ copy's: task plugins register their
+  # scene specs in jaxconn.scenes.SCENE_SPECS.
+  from jaxconn.scenes import main as _main  # pylint: disable=g-import-not-at-top
+  _main(sys.argv[1:])

@@ -1,4 +1,8 @@
-"""The six constrained tasks of the paper as MuJoCo scenes + constraint + held object.
+"""The six constrained tasks of the paper, and your own, as MuJoCo scenes + constraint + held object.
+
+`register_task` adds a task (a Panda layout, Tocabi, or a robot of your own built by a
+callable; configs/examples/ur_cup.py is a worked example); task plugins ($JAXCONN_TASKS, the
+``jaxconn.tasks`` entry points) register theirs in every process that looks a task up.
 
 A `Task` is built once per name (`get_task`, cached) from an `mujoco.MjSpec` composed in
 code: the arms (reference arm first, joints prefixed per arm), the held object rigidly
@@ -18,7 +22,9 @@ import dataclasses
 import functools
 import math
 import os
-from typing import Sequence
+import re
+import sys
+from typing import Any, Sequence
 
 import jax
 import jax.numpy as jnp
@@ -112,9 +118,22 @@ class PoseRegion:
 
 @dataclasses.dataclass(frozen=True)
 class TaskDef:
+  """What a task is made of (the six paper tasks are `TASK_DEFS`; `register_task` adds more).
+
+  ``robot``: ``'panda'`` (one Panda per entry of ``arms``: ``(name prefix, base position,
+  base yaw)``, reference arm first), ``'tocabi'`` (Tocabi's upper body; ``arms`` empty) or a
+  callable ``robot(worldbody) -> {"arms": [...], "torso": [...]}`` that adds your own robot to
+  the `mujoco.MjSpec`'s world body (``arms`` empty; see `register_task` for the contract).
+  ``obj``: the held object, ``'cup'`` (one arm), ``'tray'`` (two arms, closed chain) or
+  ``'chair'`` (three arms). ``fixed_orientation``: add the level-object constraint (cup
+  upright / tray level). ``mount``: boxes that are always present (layer ``'mount'``);
+  ``scene``: the benchmark's fixed geometry (layer ``'scene'``, off while generating
+  datasets). ``region``: where the dataset's object poses are sampled. ``feature_dim``: the
+  encoder's output size.
+  """
   name: str
   description: str
-  robot: str                     # 'panda' or 'tocabi'
+  robot: Any                     # 'panda', 'tocabi' or a robot builder (callable)
   arms: tuple                    # panda: ((prefix, pos, yaw), ...) reference first
   obj: str                       # 'cup', 'tray' or 'chair'
   fixed_orientation: bool
@@ -173,9 +192,246 @@ TASK_DEFS = {
 }
 
 
+BUILTIN_TASKS = tuple(TASK_DEFS)   # the paper's six; they cannot be replaced
+TASKS_ENV = "JAXCONN_TASKS"        # task plugins to import: module names or .py files
+ENTRY_POINT_GROUP = "jaxconn.tasks"
+OBJECTS = {"cup": 1, "tray": 2, "chair": 3}   # held object -> number of arms holding it
+_NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
+_plugins_loaded = False
+
+
 def list_tasks() -> list[str]:
-  """Names of the registered tasks."""
+  """Names of the registered tasks (the paper's six, then any `register_task` added, task
+  plugins included)."""
+  _load_plugins()
   return sorted(TASK_DEFS)
+
+
+def register_task(definition: TaskDef, scene_spec=None, *, replace: bool = False) -> TaskDef:
+  """Adds your own task, so that `get_task`, the dataset, training, scene and benchmark CLIs
+  and `FeatureModel` know it by ``definition.name``.
+
+  ``definition`` is a `TaskDef` (see its docstring); with ``robot='panda'`` only ``arms`` (the
+  base of each Panda), the object, the boxes and the pose region are yours. A robot of your
+  own is a callable ``robot(worldbody)`` that adds it under ``worldbody`` (a `mujoco.MjsBody`)
+  and returns ``{"arms": [arm, ...], "torso": [(body name, [geom names]), ...]}`` (torso
+  optional: fixed bodies checked against the arms and the object), reference arm first; each
+  ``arm`` a dict with
+    - ``joints``: its hinge joint names (every joint of the model belongs to one arm, and the
+      arms list them in the model's order: that order is the task's q),
+    - ``links``: ``[(body name, [collision geom names]), ...]`` from the base to the hand;
+      collision geoms are spheres, capsules or boxes (what `jaxconn.collision` computes),
+    - ``tcp``: the tool site, whose frame follows the Panda's ``tcp`` convention (z out of the
+      hand: the object grasps of `tray_geometry` / `CHAIR_GRASPS` and the cup's upright axis,
+      tool x, are written in it),
+  and optionally the collision rules, by link index: ``object_links`` (not checked against
+  the held object; default the last link), ``static_links`` (not checked against the mount,
+  scene and obstacle boxes; default none), ``torso_links`` (not checked against the torso;
+  default the first), ``self_gap`` (links of one arm are checked when their indices differ
+  by at least this; default 3).
+
+  ``scene_spec`` (a `jaxconn.scenes.SceneSpec`): where `python -m jaxconn.scenes` puts the
+  start / goal poses and obstacles of benchmark scenes; without it the task has datasets and
+  models but no scenes. Registering the same definition again does nothing (a task module
+  may be imported twice); a different one under a registered name needs ``replace=True`` (the
+  paper's tasks cannot be replaced). Everything is checked here, the scene compiled once, and
+  a ValueError names what is wrong.
+
+  In a fresh process (the CLIs, `FeatureModel.load`), tasks come from plugins: the modules or
+  ``.py`` files listed in the environment variable ``JAXCONN_TASKS`` (separated by
+  ``os.pathsep``), and the entry points of group ``jaxconn.tasks`` of installed packages (a
+  module, or a callable that is called), each imported once when a task is first looked up.
+  """
+  if not isinstance(definition, TaskDef):
+    raise TypeError(f"register_task needs a jaxconn.tasks.TaskDef, got {type(definition).__name__}")
+  name = definition.name
+  if not (isinstance(name, str) and _NAME.match(name)):
+    raise ValueError(f"task name {name!r} must be an identifier (letters, digits, _): it names "
+                     "files, configs and CLI arguments")
+  if name in BUILTIN_TASKS:
+    raise ValueError(f"task {name!r} is one of the paper's tasks and cannot be replaced; "
+                     "choose another name")
+  if scene_spec is not None:
+    from jaxconn import scenes  # pylint: disable=g-import-not-at-top (scenes imports tasks)
+    if not isinstance(scene_spec, scenes.SceneSpec):
+      raise TypeError(f"scene_spec of task {name!r} must be a jaxconn.scenes.SceneSpec, got "
+                      f"{type(scene_spec).__name__}")
+    scenes.check_scene_spec(scene_spec, name)
+  old = TASK_DEFS.get(name)
+  if old is not None:
+    from jaxconn import scenes  # pylint: disable=g-import-not-at-top
+    same = (_key(old) == _key(definition)
+            and _key(scenes.SCENE_SPECS.get(name)) == _key(scene_spec))
+    if same:
+      return old
+    if not replace:
+      raise ValueError(f"task {name!r} is already registered with another definition; pass "
+                       "replace=True to replace it (or choose another name)")
+  _check_definition(definition)
+  TASK_DEFS[name] = definition
+  from jaxconn import scenes  # pylint: disable=g-import-not-at-top
+  if scene_spec is None:
+    scenes.SCENE_SPECS.pop(name, None)
+  else:
+    scenes.SCENE_SPECS[name] = scene_spec
+  get_task.cache_clear()
+  return definition
+
+
+def unregister_task(name: str) -> None:
+  """Removes a task `register_task` added (the paper's cannot be removed)."""
+  if name in BUILTIN_TASKS:
+    raise ValueError(f"task {name!r} is one of the paper's tasks and cannot be removed")
+  if name not in TASK_DEFS:
+    raise KeyError(f"task {name!r} is not registered; registered: {', '.join(sorted(TASK_DEFS))}")
+  del TASK_DEFS[name]
+  from jaxconn import scenes  # pylint: disable=g-import-not-at-top
+  scenes.SCENE_SPECS.pop(name, None)
+  get_task.cache_clear()
+
+
+def _key(x):
+  """A comparable form of a definition: arrays as lists, callables by name and bytecode."""
+  if dataclasses.is_dataclass(x) and not isinstance(x, type):
+    return (type(x).__name__,) + tuple(_key(getattr(x, f.name)) for f in dataclasses.fields(x))
+  if isinstance(x, np.ndarray):
+    return ("array", x.shape, tuple(np.asarray(x, float).ravel().tolist()))
+  if isinstance(x, (tuple, list)):
+    return tuple(_key(v) for v in x)
+  if callable(x):
+    code = getattr(x, "__code__", None)
+    return ("callable", getattr(x, "__qualname__", repr(x)),
+            None if code is None else (code.co_code, code.co_names))
+  return x
+
+
+def _vec(x, size: int, what: str) -> np.ndarray:
+  v = np.asarray(x, float)
+  if v.shape != (size,) or not np.all(np.isfinite(v)):
+    raise ValueError(f"{what} must be {size} finite numbers, got {x!r}")
+  return v
+
+
+def _check_definition(d: TaskDef) -> None:
+  """Checks a definition field by field, then builds and compiles its scene once."""
+  where = f"task {d.name!r}"
+  if not isinstance(d.description, str):
+    raise ValueError(f"{where}: description must be a string")
+  if d.obj not in OBJECTS:
+    raise ValueError(f"{where}: unknown object {d.obj!r}; valid: {', '.join(OBJECTS)}")
+  if d.obj == "cup" and not d.fixed_orientation:
+    raise ValueError(f"{where}: a cup held by one arm is constrained only by fixed_orientation=True "
+                     "(without it the task has no constraint)")
+  if d.robot == "panda":
+    if not (isinstance(d.arms, tuple) and d.arms):
+      raise ValueError(f"{where}: robot 'panda' needs arms = ((prefix, base position, base yaw), ...)")
+    for k, arm in enumerate(d.arms):
+      if not (isinstance(arm, tuple) and len(arm) == 3 and isinstance(arm[0], str)):
+        raise ValueError(f"{where}: arms[{k}] must be (name prefix, (x, y, z), yaw), got {arm!r}")
+      _vec(arm[1], 3, f"{where}: arms[{k}] base position")
+      _vec([arm[2]], 1, f"{where}: arms[{k}] base yaw")
+    prefixes = [a[0] for a in d.arms]
+    if len(set(prefixes)) != len(prefixes):
+      raise ValueError(f"{where}: arm prefixes {prefixes} must differ (they prefix every name)")
+  elif d.robot == "tocabi" or callable(d.robot):
+    if d.arms:
+      raise ValueError(f"{where}: arms must be () for robot {d.robot!r} (it places its own arms)")
+  else:
+    raise ValueError(f"{where}: robot must be 'panda', 'tocabi' or a robot builder (callable), "
+                     f"got {d.robot!r}")
+  names = set()
+  for layer, boxes in (("mount", d.mount), ("scene", d.scene)):
+    for b in boxes:
+      if not isinstance(b, Box) or b.layer != layer:
+        raise ValueError(f"{where}: {layer} must hold Box(..., layer={layer!r}) entries, got {b!r}")
+      _vec(b.center, 3, f"{where}: box {b.name!r} centre")
+      if np.any(_vec(b.half, 3, f"{where}: box {b.name!r} half sizes") <= 0):
+        raise ValueError(f"{where}: box {b.name!r} needs positive half sizes, got {b.half}")
+      if b.name in names or b.name.startswith("obstacle") or b.name == "floor":
+        raise ValueError(f"{where}: box name {b.name!r} is taken (box names must differ and not "
+                         "be 'floor' or start with 'obstacle')")
+      names.add(b.name)
+  r = d.region
+  if not isinstance(r, PoseRegion):
+    raise ValueError(f"{where}: region must be a PoseRegion, got {type(r).__name__}")
+  lo, hi = _vec(r.lo, 3, f"{where}: region.lo"), _vec(r.hi, 3, f"{where}: region.hi")
+  yaw = _vec(r.yaw, 2, f"{where}: region.yaw")
+  if np.any(lo > hi) or yaw[0] > yaw[1]:
+    raise ValueError(f"{where}: region needs lo <= hi and yaw[0] <= yaw[1]; got lo {r.lo}, "
+                     f"hi {r.hi}, yaw {r.yaw}")
+  if not (math.isfinite(r.tilt) and r.tilt >= 0):
+    raise ValueError(f"{where}: region.tilt must be >= 0 (rad), got {r.tilt}")
+  bm = np.asarray(r.base_mat, float)
+  if bm.shape != (3, 3) or not np.allclose(bm @ bm.T, np.eye(3), atol=1e-6) or np.linalg.det(bm) < 0:
+    raise ValueError(f"{where}: region.base_mat must be a rotation matrix (3 x 3, orthonormal, "
+                     "det +1)")
+  if not (isinstance(d.feature_dim, int) and d.feature_dim >= 1):
+    raise ValueError(f"{where}: feature_dim must be a positive int, got {d.feature_dim!r}")
+  spec, info = _build_spec(d)
+  try:
+    model = spec.compile()
+  except Exception as e:  # noqa: BLE001 (MuJoCo's compiler errors are ValueError / mujoco.FatalError)
+    raise ValueError(f"{where}: MuJoCo cannot compile the scene ({e})") from e
+  _check_compiled(d, info, model)
+
+
+def _check_compiled(d: TaskDef, info, model: mujoco.MjModel) -> None:
+  """What the fused kinematics, the collision model and q's layout need of the compiled model."""
+  where = f"task {d.name!r}"
+  try:
+    kin.Chain.from_model(model)
+  except ValueError as e:
+    raise ValueError(f"{where}: {e} Use one hinge joint per moving body.") from e
+  joints = [mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_JOINT, j) for j in range(model.njnt)]
+  listed = [j for a in info["arms"] for j in a["joints"]]
+  if listed != joints:
+    raise ValueError(f"{where}: the arms list the joints {listed}, the model has {joints}; every "
+                     "joint must belong to one arm, in the model's order, reference arm first")
+  ok = {int(mujoco.mjtGeom.mjGEOM_SPHERE), int(mujoco.mjtGeom.mjGEOM_CAPSULE), int(mujoco.mjtGeom.mjGEOM_BOX)}
+  for g, _, _ in _moving_geoms(info):
+    gid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, g)
+    if gid < 0:
+      raise ValueError(f"{where}: collision geom {g!r} named by the robot is not in the model")
+    if int(model.geom_type[gid]) not in ok:
+      raise ValueError(f"{where}: collision geom {g!r} is a {mujoco.mjtGeom(int(model.geom_type[gid])).name}; "
+                       "collision geoms must be spheres, capsules or boxes")
+
+
+def _load_plugins() -> None:
+  """Imports the task plugins (`register_task`) once per process."""
+  global _plugins_loaded
+  if _plugins_loaded:
+    return
+  _plugins_loaded = True
+  import importlib
+  import importlib.metadata
+  import importlib.util
+  for entry in [e for e in os.environ.get(TASKS_ENV, "").split(os.pathsep) if e.strip()]:
+    entry = entry.strip()
+    try:
+      if entry.endswith(".py"):
+        path = os.path.abspath(os.path.expanduser(entry))
+        if not os.path.isfile(path):
+          raise FileNotFoundError(f"no file {path}")
+        mod_name = "jaxconn_task_plugin_" + re.sub(r"\W", "_", os.path.basename(path)[:-3])
+        spec = importlib.util.spec_from_file_location(mod_name, path)
+        module = importlib.util.module_from_spec(spec)
+        sys.modules[mod_name] = module
+        spec.loader.exec_module(module)
+      else:
+        importlib.import_module(entry)
+    except Exception as e:
+      _plugins_loaded = False
+      raise RuntimeError(f"task plugin {entry!r} (from ${TASKS_ENV}) failed to load: "
+                         f"{type(e).__name__}: {e}; fix it or remove it from ${TASKS_ENV}") from e
+  for ep in importlib.metadata.entry_points(group=ENTRY_POINT_GROUP):
+    try:
+      obj = ep.load()
+      if callable(obj):
+        obj()
+    except Exception as e:
+      raise RuntimeError(f"task plugin {ep.name!r} (entry point {ep.value!r} of group "
+                         f"{ENTRY_POINT_GROUP!r}) failed to load: {type(e).__name__}: {e}") from e
 
 
 def _float32_inward(lower, upper) -> tuple[np.ndarray, np.ndarray]:
@@ -548,6 +804,57 @@ def _add_box_geom(body, box: Box, rgba):
                 rgba=rgba, contype=0, conaffinity=0, group=1 if box.layer == "scene" else 0)
 
 
+def _add_robot(d: TaskDef, spec: mujoco.MjSpec):
+  """Adds the robot -> (arms, torso); every arm dict carries its collision rules (see
+  `register_task`): object_links, static_links, torso_links, self_gap."""
+  wb = spec.worldbody
+  if d.robot == "panda":
+    # a Panda's hand touches the held object and its link0 stands on the mount
+    arms = [dict(panda.add_panda(wb, prefix, pos, yaw), static_links=(0,)) for prefix, pos, yaw in d.arms]
+    torso = []
+  elif d.robot == "tocabi":
+    t = tocabi.add_tocabi(wb, tcp_quat=_tocabi_tcp_quats())
+    # the wrist touches the tray too; shoulder links 1-2 are mounted on the torso
+    arms = [dict(t["arms"][side], object_links=(len(t["arms"][side]["links"]) - 2,
+                                                len(t["arms"][side]["links"]) - 1),
+                 torso_links=(0, 1)) for side in ("L", "R")]
+    torso = t["torso"]
+  else:
+    parts = d.robot(wb)
+    where = f"task {d.name!r}: the robot builder {getattr(d.robot, '__qualname__', d.robot)!r}"
+    if not (isinstance(parts, dict) and isinstance(parts.get("arms"), (list, tuple)) and parts["arms"]):
+      raise ValueError(f"{where} must return a dict with a non-empty 'arms' list")
+    arms = []
+    for k, a in enumerate(parts["arms"]):
+      missing = [key for key in ("joints", "links", "tcp") if key not in a]
+      if missing:
+        raise ValueError(f"{where}: arm {k} has no {', '.join(missing)}")
+      extra = set(a) - {"joints", "links", "tcp", "hand", "flange", "object_links", "static_links",
+                        "torso_links", "self_gap"}
+      if extra:
+        raise ValueError(f"{where}: arm {k} has unknown keys {sorted(extra)}")
+      arms.append(dict(a))
+    torso = list(parts.get("torso", []))
+    for _, geoms in [link for a in arms for link in a["links"]] + torso:
+      for g in geoms:
+        geom = spec.geom(g)
+        if geom is None:
+          raise ValueError(f"{where}: collision geom {g!r} is not in the model")
+        geom.contype = geom.conaffinity = 0  # only the task's explicit pairs collide
+  out = []
+  for a in arms:
+    last = len(a["links"]) - 1
+    a.setdefault("object_links", (last,))
+    a.setdefault("static_links", ())
+    a.setdefault("torso_links", (0,))
+    a.setdefault("self_gap", 3)
+    out.append(a)
+  if len(out) != OBJECTS[d.obj]:
+    raise ValueError(f"task {d.name!r}: the {d.obj} is held by {OBJECTS[d.obj]} arm(s), the robot "
+                     f"has {len(out)}")
+  return out, torso
+
+
 def _build_spec(d: TaskDef):
   spec = mujoco.MjSpec()
   spec.modelname = d.name
@@ -557,19 +864,8 @@ def _build_spec(d: TaskDef):
   wb.add_light(name="top", pos=[0, 0, 3.0], dir=[0, 0, -1])
   wb.add_geom(name="floor", type=mujoco.mjtGeom.mjGEOM_PLANE, size=[3, 3, 0.05], rgba=[0.8, 0.8, 0.8, 1],
               contype=0, conaffinity=0)
-  arms = []
-  if d.robot == "panda":
-    for prefix, pos, yaw in d.arms:
-      a = panda.add_panda(wb, prefix, pos, yaw)
-      a["hand_link"] = len(a["links"]) - 1
-      arms.append(a)
-  else:
-    t = tocabi.add_tocabi(wb, tcp_quat=_tocabi_tcp_quats())
-    for side in ("L", "R"):
-      a = t["arms"][side]
-      a["hand_link"] = len(a["links"]) - 1
-      arms.append(a)
-  info = {"arms": arms, "torso": [] if d.robot == "panda" else t["torso"]}
+  arms, torso = _add_robot(d, spec)
+  info = {"arms": arms, "torso": torso}
 
   # The held object: a body under the reference hand at tool o X.
   if d.obj == "tray":
@@ -640,22 +936,21 @@ def _moving_geoms(info):
   return out
 
 
-def _checked(d: TaskDef, info, a, b) -> bool:
-  """Whether the self pair of moving primitives a, b = (name, owner, link) is checked."""
+def _checked(info, a, b) -> bool:
+  """Whether the self pair of moving primitives a, b = (name, owner, link) is checked (the
+  arms' rules of `_add_robot`)."""
   (_, oa, la), (_, ob, lb) = a, b
-  if oa == ob:
-    return isinstance(oa, int) and abs(la - lb) >= 3  # same arm: skip links < 3 apart
+  if oa == ob:  # same arm: skip links closer than self_gap
+    return isinstance(oa, int) and abs(la - lb) >= info["arms"][oa]["self_gap"]
   if "object" in (oa, ob):
     other, link = (ob, lb) if oa == "object" else (oa, la)
     if other == "torso":
       return True
-    arm = info["arms"][other]
-    # Every arm holds the object; its hand (and Tocabi's wrist) touch it by design.
-    skip = {arm["hand_link"]} if d.robot == "panda" else {arm["hand_link"], arm["hand_link"] - 1}
-    return link not in skip
+    # Every arm holds the object; the links that grasp it touch it by design.
+    return link not in info["arms"][other]["object_links"]
   if "torso" in (oa, ob):
-    link = lb if oa == "torso" else la
-    return link >= 2  # Tocabi shoulder links 1-2 are mounted on the torso
+    arm, link = (ob, lb) if oa == "torso" else (oa, la)
+    return link not in info["arms"][arm]["torso_links"]
   return True  # two different arms
 
 
@@ -664,18 +959,18 @@ def _pair_names(d: TaskDef, info):
   pairs = []
   for i in range(len(mov)):
     for j in range(i + 1, len(mov)):
-      if _checked(d, info, mov[i], mov[j]):
+      if _checked(info, mov[i], mov[j]):
         pairs.append((mov[i][0], mov[j][0]))
   static = [b.name for b in list(d.mount) + list(d.scene)] + [f"obstacle{k}" for k in range(NUM_OBSTACLES)]
   for g, owner, link in mov:
-    if _static_checked(d, owner, link):
+    if _static_checked(info, owner, link):
       pairs += [(g, s) for s in static]
   return pairs
 
 
-def _static_checked(d: TaskDef, owner, link) -> bool:
-  # A Panda's link0 stands on its mount; every other moving primitive is checked.
-  return not (d.robot == "panda" and isinstance(owner, int) and link == 0)
+def _static_checked(info, owner, link) -> bool:
+  """Whether a moving primitive is checked against the boxes (not an arm's static_links)."""
+  return not (isinstance(owner, int) and link in info["arms"][owner]["static_links"])
 
 
 def _collision_model(task: Task, info) -> col.CollisionModel:
@@ -693,10 +988,9 @@ def _collision_model(task: Task, info) -> col.CollisionModel:
   box_geom = np.array([m.geom(x[0]).id for x in bxs], int)
   box_half = np.array([m.geom_size[g] for g in box_geom]).reshape(-1, 3)
   cc, cb, bb = [], [], []
-  d = task.definition
   for i in range(len(mov)):
     for j in range(i + 1, len(mov)):
-      if not _checked(d, info, mov[i], mov[j]):
+      if not _checked(info, mov[i], mov[j]):
         continue
       a, b = mov[i][0], mov[j][0]
       if a in cap_idx and b in cap_idx:
@@ -711,8 +1005,8 @@ def _collision_model(task: Task, info) -> col.CollisionModel:
       cap_geom=cap_geom, cap_radius=cap_radius, cap_half=cap_half, box_geom=box_geom, box_half=box_half,
       cc_pairs=np.array(cc, int).reshape(-1, 2), cb_pairs=np.array(cb, int).reshape(-1, 2),
       bb_pairs=np.array(bb, int).reshape(-1, 2),
-      cap_static=np.array([_static_checked(d, x[1], x[2]) for x in caps], bool),
-      box_static=np.array([_static_checked(d, x[1], x[2]) for x in bxs], bool),
+      cap_static=np.array([_static_checked(info, x[1], x[2]) for x in caps], bool),
+      box_static=np.array([_static_checked(info, x[1], x[2]) for x in bxs], bool),
       cap_names=tuple(x[0] for x in caps), box_names=tuple(x[0] for x in bxs))
 
 
@@ -724,5 +1018,9 @@ def _tocabi_tcp_quats():
 def get_task(name: str) -> Task:
   """The compiled task `name` (cached). Unknown names raise with the list of valid ones."""
   if name not in TASK_DEFS:
-    raise KeyError(f"unknown task {name!r}; valid tasks: {', '.join(list_tasks())}")
+    _load_plugins()
+  if name not in TASK_DEFS:
+    raise KeyError(f"unknown task {name!r}; valid tasks: {', '.join(list_tasks())} (your own: "
+                   f"jaxconn.tasks.register_task, in a fresh process through ${TASKS_ENV} or the "
+                   f"{ENTRY_POINT_GROUP!r} entry points)")
   return Task(TASK_DEFS[name])

@@ -119,18 +119,14 @@ def test_pair_distances_match_mj_geomDistance(name, rng):
           assert ref - LOWER_BOUND_SLACK < ours < ref + 1e-5, (a, b, ours, ref)
 
 
-@pytest.mark.parametrize("name", ["fixed_orientation", "dual_fixed", "triple", "tocabi_dual_fixed"])
-def test_collision_verdicts_match_mj_collision(name, rng):
-  """Free / colliding agrees with mj_collision over the exported pair list, except near contact."""
-  task = tasks.get_task(name)
-  obstacles = _obstacles(rng)
+def assert_verdicts_match_mj_collision(task, obstacles, qs, margin=1e-3):
+  """Free / colliding of `task.min_distance` agrees with mj_collision over the exported pair
+  list at every q of `qs`, except within `margin` of contact; both verdicts occur."""
   model = task.mj_model(obstacles)
   boxes, active = task.scene_boxes(obstacles)
-  qs = rng.uniform(task.lower, task.upper, size=(300, task.n))
   dist = np.asarray(jax.jit(jax.vmap(lambda q: task.min_distance(q, jnp.asarray(boxes, jnp.float32),
                                                                  jnp.asarray(active))))(jnp.asarray(qs, jnp.float32)))
   data = mujoco.MjData(model)
-  margin = 1e-3
   n_free = 0
   for k, q in enumerate(qs):
     data.qpos[:] = q
@@ -145,3 +141,11 @@ def test_collision_verdicts_match_mj_collision(name, rng):
     if ours_free:  # never free where MuJoCo penetrates deeper than the margin
       assert deepest > -margin
   assert 0 < n_free < len(qs)  # the sample exercises both verdicts
+
+
+@pytest.mark.parametrize("name", ["fixed_orientation", "dual_fixed", "triple", "tocabi_dual_fixed"])
+def test_collision_verdicts_match_mj_collision(name, rng):
+  """Free / colliding agrees with mj_collision over the exported pair list, except near contact."""
+  task = tasks.get_task(name)
+  obstacles = _obstacles(rng)
+  assert_verdicts_match_mj_collision(task, obstacles, rng.uniform(task.lower, task.upper, size=(300, task.n)))

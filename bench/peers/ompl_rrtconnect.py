@@ -693,7 +693,8 @@ def main(argv: Sequence[str] | None = None) -> int:
   p.add_argument("--measure-callbacks", action="store_true",
                  help="print the cost per callback call (mujoco vs jax) and exit")
   args = p.parse_args(argv)
-  tasks_ = bench._csv(args.task, bench.ALL_TASKS, "task")
+  from jaxconn import tasks as tasks_lib  # (imports the task plugins: $JAXCONN_TASKS)
+  tasks_ = bench._csv(args.task, tasks_lib.list_tasks(), "task")
   strategies = bench._csv(args.strategy, bench.STRATEGIES, "strategy")
   settings = OmplSettings(delta=args.delta, range=args.range, simplify_s=args.simplify,
                           intermediate=not args.no_intermediate, callbacks=args.callbacks)
