@@ -460,8 +460,13 @@ class Task:
     self.n = int(m.nq)
     # Joint limits, rounded inwards to float32-representable values (at most ~2e-7 rad
     # inside the model's range), so that a float32 q clamped to a limit is within the
-    # float64 limits too.
-    self.lower, self.upper = _float32_inward(m.jnt_range[:, 0], m.jnt_range[:, 1])
+    # float64 limits too; and within the limits of the exported MJCF, which MuJoCo writes with
+    # 6 significant digits: a range of +-pi comes back as +-3.14159, and a path planned up to
+    # pi would fail PathChecker's limit check on the exported scene (the paper's six tasks
+    # round-trip exactly).
+    xml_range = mujoco.MjModel.from_xml_string(spec.to_xml()).jnt_range
+    self.lower, self.upper = _float32_inward(np.maximum(m.jnt_range[:, 0], xml_range[:, 0]),
+                                             np.minimum(m.jnt_range[:, 1], xml_range[:, 1]))
     self.joint_names = tuple(mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_JOINT, j) for j in range(m.njnt))
     self.arm_dofs = tuple(len(a["joints"]) for a in info["arms"])
     self.tool_sites = np.array([m.site(a["tcp"]).id for a in info["arms"]])
@@ -1024,3 +1029,40 @@ def get_task(name: str) -> Task:
                    f"jaxconn.tasks.register_task, in a fresh process through ${TASKS_ENV} or the "
                    f"{ENTRY_POINT_GROUP!r} entry points)")
   return Task(TASK_DEFS[name])
+
+
+def main(argv=None) -> None:
+  """``python -m jaxconn.tasks``: the registered tasks as a table; ``--export DIR`` writes their
+  standalone scene MJCF (qpos = q) for ``python -m mujoco.viewer --mjcf=DIR/<task>.xml``."""
+  import argparse
+  p = argparse.ArgumentParser(prog="python -m jaxconn.tasks", description=main.__doc__.split(";")[0])
+  p.add_argument("--task", default="all", help="comma list of tasks, or 'all'")
+  p.add_argument("--export", default=None, metavar="DIR", help="write DIR/<task>.xml per task")
+  p.add_argument("--no-scene", action="store_true", help="export without the scene layer "
+                 "(tables, shelf: as datasets are generated)")
+  a = p.parse_args(argv)
+  valid = list_tasks()  # (imports the task plugins)
+  names = valid if a.task == "all" else [t.strip() for t in a.task.split(",") if t.strip()]
+  bad = [t for t in names if t not in valid]
+  if bad or not names:
+    p.error(f"unknown task(s) {bad or a.task!r}; valid: {', '.join(valid)}")
+  from jaxconn import scenes  # pylint: disable=g-import-not-at-top
+  print("| task | robot | object | n | m | manifold dim | feature dim | scenes | description |")
+  print("|---|---|---|---|---|---|---|---|---|")
+  for name in names:
+    t = get_task(name)
+    d = t.definition
+    robot = d.robot if isinstance(d.robot, str) else getattr(d.robot, "__qualname__", "builder")
+    arms = f" x{len(d.arms)}" if d.robot == "panda" else ""
+    print(f"| {name} | {robot}{arms} | {d.obj} | {t.n} | {t.m} | {t.manifold_dim} | {t.feature_dim} | "
+          f"{'yes' if name in scenes.SCENE_SPECS else 'no'} | {d.description} |")
+    if a.export:
+      os.makedirs(a.export, exist_ok=True)
+      path = t.export_xml(os.path.join(a.export, f"{name}.xml"),
+                          layers=("mount",) if a.no_scene else ("mount", "scene"))
+      print(f"  -> {path}", file=sys.stderr)
+
+
+if __name__ == "__main__":
+  from jaxconn.tasks import main as _main  # pylint: disable=g-import-not-at-top (plugins register there)
+  _main(sys.argv[1:])

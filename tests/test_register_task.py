@@ -54,6 +54,11 @@ def test_example_kinematics_match_dh_and_mujoco_c(example, rng):
   task = tasks.get_task("ur_cup")
   assert (task.n, task.m, task.manifold_dim, task.feature_dim) == (6, 2, 4, 32)
   assert "ur_cup" in tasks.list_tasks()
+  # limits of +-pi: planned within the exported MJCF's +-3.14159 (6 significant digits), so that
+  # paths up to a limit pass PathChecker on the exported scene
+  exported = mujoco.MjModel.from_xml_string(task.spec.to_xml()).jnt_range
+  assert np.all(task.lower >= exported[:, 0]) and np.all(task.upper <= exported[:, 1])
+  np.testing.assert_allclose(task.upper, 3.14159, atol=3e-7)
   qs = rng.uniform(task.lower, task.upper, size=(12, task.n))
   qs[0] = 0.0
   fk = jax.jit(jax.vmap(lambda q: (kin.fk(task.chain, q), kin.site_jacobians(task.chain, q, task.tool_sites))))
@@ -238,3 +243,16 @@ def test_scene_cli_and_tables_for_a_registered_task(example, tmp_path):
   text = (tmp_path / "table_registered.md").read_text()
   assert "| ur_cup | Joint-Space | 1.000 ± 0.000 | 100 | 2 |" in text
   assert "| ur_cup | Joint-Space vs Random | 2 | 1 | 0 | 1 | 0 | 1 | holds |" in text
+
+
+def test_tasks_cli_lists_and_exports_registered_tasks(tmp_path):
+  out = _run(None, str(EXAMPLE), "-m", "jaxconn.tasks", "--task", "ur_cup,dual", "--export", str(tmp_path))
+  assert out.returncode == 0, out.stderr
+  assert "| ur_cup | add_arm | cup | 6 | 2 | 4 | 32 | yes | a 6-DoF arm" in out.stdout
+  assert "| dual | panda x2 | tray | 14 | 6 | 8 | 64 | yes |" in out.stdout
+  model = mujoco.MjModel.from_xml_path(str(tmp_path / "ur_cup.xml"))  # standalone, qpos = q
+  data = mujoco.MjData(model)
+  mujoco.mj_kinematics(model, data)
+  np.testing.assert_allclose(data.site("tcp").xpos, [-0.8172, -0.3329, 0.5628], atol=1e-6)
+  out = _run(None, "", "-m", "jaxconn.tasks", "--task", "ur_cup")  # no plugin: unknown
+  assert out.returncode == 2 and "unknown task(s) ['ur_cup']; valid: dual, dual_fixed" in out.stderr
