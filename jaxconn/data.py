@@ -145,10 +145,28 @@ def generate(task_name: str, data_cfg: Mapping | None, out_dir: str | os.PathLik
   out_dir = pathlib.Path(out_dir)
   stem = dataset_stem(task_name, cfg, seed)
   final = out_dir / f"{stem}.npz"
+  mpath = out_dir / f"{stem}.manifest.json"
+
+  def stale(what, made_for):
+    return ValueError(f"{what} was generated for another definition of task {task_name!r} (task "
+                      f"fingerprint {made_for}, now {task.fingerprint}): the task changed since; "
+                      f"delete it (and the labels made from it) or use another --workdir")
+
   if final.exists():
+    try:
+      made_for = json.loads(mpath.read_text()).get("task_fingerprint") if mpath.exists() else None
+    except ValueError:
+      made_for = None
+    if made_for is not None and made_for != task.fingerprint:
+      raise stale(f"dataset {final}", made_for)
     return final
   chunk_dir = out_dir / f"{stem}.chunks"
   chunk_dir.mkdir(parents=True, exist_ok=True)
+  stamp = chunk_dir / "task_fingerprint.txt"
+  if stamp.exists() and stamp.read_text().strip() != task.fingerprint:
+    raise stale(f"the partial dataset {chunk_dir}", stamp.read_text().strip())
+  if not stamp.exists():
+    atomic_write_text(stamp, task.fingerprint)
   n_target = int(cfg["num_samples"])
   chunk = int(cfg["chunk_size"])
   fn = _chunk_fn(task, cfg["mode"], chunk, int(cfg["restarts"]), float(cfg["tol"]), int(cfg["max_iters"]),
@@ -195,7 +213,7 @@ def generate(task_name: str, data_cfg: Mapping | None, out_dir: str | os.PathLik
       "task": task_name, "num_samples": int(len(q)), "seed": seed, "mode": cfg["mode"],
       "tol": float(cfg["tol"]), "restarts": int(cfg["restarts"]), "chunk_size": chunk,
       "max_iters": int(cfg["max_iters"]), "limit_margin": float(cfg["limit_margin"]),
-      "n": task.n, "m": task.m, "manifold_dim": task.manifold_dim,
+      "n": task.n, "m": task.m, "manifold_dim": task.manifold_dim, "task_fingerprint": task.fingerprint,
       "joint_names": list(task.joint_names), "attempts": attempts, "chunks": i,
       "acceptance_rate": float(have / max(attempts, 1)), "seconds": elapsed,
       "samples_per_s": float(len(q) / max(elapsed, 1e-9)), "scene_xml": os.path.abspath(scene),
@@ -203,7 +221,7 @@ def generate(task_name: str, data_cfg: Mapping | None, out_dir: str | os.PathLik
       "versions": versions(), "device": str(jax.devices()[0]),
   }
   atomic_save_npz(final, q=q, nullspace=ns)
-  atomic_write_text(out_dir / f"{stem}.manifest.json", json.dumps(manifest, indent=2))
+  atomic_write_text(mpath, json.dumps(manifest, indent=2))
   shutil.rmtree(chunk_dir, ignore_errors=True)
   if progress:
     print(f"[data] {task_name}: {len(q)} samples in {elapsed:.1f} s ({manifest['samples_per_s']:.0f}/s), "

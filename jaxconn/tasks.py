@@ -497,6 +497,25 @@ class Task:
   def __repr__(self):
     return f"Task({self.name!r}, n={self.n}, m={self.m}, manifold_dim={self.manifold_dim})"
 
+  @functools.cached_property
+  def fingerprint(self) -> str:
+    """sha256 (16 hex digits) of what the task is: its definition (a robot builder by name) and
+    the compiled model's kinematics, limits, geometry and collision pairs (rounded to 1e-9), so
+    that a dataset made for an earlier definition of a task is recognised as stale."""
+    import hashlib  # pylint: disable=g-import-not-at-top
+    m = self.model
+    arrays = [np.round(np.asarray(getattr(m, k), float), 9) for k in (
+        "jnt_range", "jnt_axis", "jnt_pos", "body_pos", "body_quat", "body_parentid", "geom_type",
+        "geom_size", "geom_pos", "geom_quat", "geom_bodyid", "site_pos", "site_quat", "site_bodyid",
+        "pair_geom1", "pair_geom2")]
+    d = dataclasses.replace(self.definition, robot=self.definition.robot if isinstance(
+        self.definition.robot, str) else getattr(self.definition.robot, "__qualname__", "builder"))
+    h = hashlib.sha256(repr(_key(d)).encode())
+    for a in arrays:
+      h.update(a.tobytes())
+    h.update(np.asarray([self.lower, self.upper], float).tobytes())
+    return h.hexdigest()[:16]
+
   # ----- kinematics ---------------------------------------------------------------
   def tool_poses(self, q: jax.Array):
     """q (n,) -> tool frame positions (k, 3) and rotations (k, 3, 3), reference first."""

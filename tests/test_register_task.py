@@ -256,3 +256,33 @@ def test_tasks_cli_lists_and_exports_registered_tasks(tmp_path):
   np.testing.assert_allclose(data.site("tcp").xpos, [-0.8172, -0.3329, 0.5628], atol=1e-6)
   out = _run(None, "", "-m", "jaxconn.tasks", "--task", "ur_cup")  # no plugin: unknown
   assert out.returncode == 2 and "unknown task(s) ['ur_cup']; valid: dual, dual_fixed" in out.stderr
+
+
+def test_a_changed_task_does_not_reuse_its_old_dataset(example, tmp_path):
+  from jaxconn import data
+  d = dataclasses.replace(tasks.TASK_DEFS["ur_cup"], name="ur_cup_fp")
+  tasks.register_task(d)
+  try:
+    fp = tasks.get_task("ur_cup_fp").fingerprint
+    assert fp != tasks.get_task("ur_cup").fingerprint  # the name is part of what a task is
+    cfg = dict(num_samples=8, mode="project", chunk_size=64, max_iters=30)
+    path = data.generate("ur_cup_fp", cfg, tmp_path, progress=False)
+    assert data.load_dataset(path)["manifest"]["task_fingerprint"] == fp
+    assert data.generate("ur_cup_fp", cfg, tmp_path, progress=False) == path  # unchanged: reused
+    wider = dataclasses.replace(d, scene=d.scene + (tasks.Box("shelf", (0.0, 0.6, 0.3), (0.1, 0.1, 0.3), "scene"),))
+    tasks.register_task(wider, replace=True)
+    assert tasks.get_task("ur_cup_fp").fingerprint != fp
+    with pytest.raises(ValueError, match="generated for another definition of task 'ur_cup_fp'.*delete it"):
+      data.generate("ur_cup_fp", cfg, tmp_path, progress=False)
+    # a partial dataset (chunks) of another definition is refused too, not resumed
+    stem = data.dataset_stem("ur_cup_fp", data._cfg(cfg), 0)
+    (tmp_path / f"{stem}.npz").unlink()
+    (tmp_path / f"{stem}.chunks").mkdir()
+    (tmp_path / f"{stem}.chunks" / "task_fingerprint.txt").write_text(fp)
+    with pytest.raises(ValueError, match="the partial dataset .* another definition"):
+      data.generate("ur_cup_fp", cfg, tmp_path, progress=False)
+  finally:
+    tasks.unregister_task("ur_cup_fp")
+  # the paper's tasks: the same fingerprint in a fresh process
+  out = _run("from jaxconn import tasks; print(tasks.get_task('dual').fingerprint)", "")
+  assert out.returncode == 0 and out.stdout.strip() == tasks.get_task("dual").fingerprint
