@@ -208,8 +208,8 @@ def list_tasks() -> list[str]:
 
 
 def register_task(definition: TaskDef, scene_spec=None, *, replace: bool = False) -> TaskDef:
-  """Adds your own task, so that `get_task`, the dataset, training, scene and benchmark CLIs
-  and `FeatureModel` know it by ``definition.name``.
+  """Adds your own task, so that `get_task` and the dataset, label, training, scene, latent,
+  benchmark and all-pairs stages know it by ``definition.name``.
 
   ``definition`` is a `TaskDef` (see its docstring); with ``robot='panda'`` only ``arms`` (the
   base of each Panda), the object, the boxes and the pose region are yours. A robot of your
@@ -237,7 +237,7 @@ def register_task(definition: TaskDef, scene_spec=None, *, replace: bool = False
   paper's tasks cannot be replaced). Everything is checked here, the scene compiled once, and
   a ValueError names what is wrong.
 
-  In a fresh process (the CLIs, `FeatureModel.load`), tasks come from plugins: the modules or
+  In a fresh process (every CLI; `FeatureModel.load` itself needs no task), tasks come from plugins: the modules or
   ``.py`` files listed in the environment variable ``JAXCONN_TASKS`` (separated by
   ``os.pathsep``), and the entry points of group ``jaxconn.tasks`` of installed packages (a
   module, or a callable that is called), each imported once when a task is first looked up.
