@@ -163,10 +163,10 @@ def generate(task_name: str, data_cfg: Mapping | None, out_dir: str | os.PathLik
   chunk_dir = out_dir / f"{stem}.chunks"
   chunk_dir.mkdir(parents=True, exist_ok=True)
   stamp = chunk_dir / "task_fingerprint.txt"
-  if stamp.exists() and stamp.read_text().strip() != task.fingerprint:
-    raise stale(f"the partial dataset {chunk_dir}", stamp.read_text().strip())
   if not stamp.exists():
     atomic_write_text(stamp, task.fingerprint)
+  elif (made_for := stamp.read_text().strip()) != task.fingerprint:
+    raise stale(f"the partial dataset {chunk_dir}", made_for)
   n_target = int(cfg["num_samples"])
   chunk = int(cfg["chunk_size"])
   fn = _chunk_fn(task, cfg["mode"], chunk, int(cfg["restarts"]), float(cfg["tol"]), int(cfg["max_iters"]),

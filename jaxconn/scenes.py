@@ -182,32 +182,21 @@ SCENE_SPECS = {
 def check_scene_spec(spec: SceneSpec, task_name: str = "?") -> None:
   """Raises ValueError naming the first unusable range of `spec` (for `register_task`)."""
   where = f"scene spec of task {task_name!r}"
-
-  def vec(x, size, what):
-    v = np.asarray(x, float)
-    if v.shape != (size,) or not np.all(np.isfinite(v)):
-      raise ValueError(f"{where}: {what} must be {size} finite numbers, got {x!r}")
-    return v
-
   if len(spec.places) < 2 or not all(isinstance(r, PoseRange) for r in spec.places):
     raise ValueError(f"{where}: places must hold at least two PoseRange (start and goal are "
                      "drawn from two different ones)")
   for k, r in enumerate(spec.places):
-    lo, hi, yaw = vec(r.lo, 3, f"places[{k}].lo"), vec(r.hi, 3, f"places[{k}].hi"), vec(r.yaw, 2, f"places[{k}].yaw")
-    if np.any(lo > hi) or yaw[0] > yaw[1] or not (np.isfinite(r.tilt) and r.tilt >= 0):
-      raise ValueError(f"{where}: places[{k}] needs lo <= hi, yaw[0] <= yaw[1] and tilt >= 0")
+    tasks_lib._check_pose_range(r, f"{where}: places[{k}]")
   if len(spec.obstacles) != tasks_lib.NUM_OBSTACLES or not all(isinstance(b, BoxRange) for b in spec.obstacles):
     raise ValueError(f"{where}: obstacles must hold exactly {tasks_lib.NUM_OBSTACLES} BoxRange")
   for k, b in enumerate(spec.obstacles):
     if b.anchor not in _ANCHORS:
       raise ValueError(f"{where}: obstacles[{k}].anchor {b.anchor!r} is not one of {', '.join(_ANCHORS)}")
-    lo, hi = vec(b.lo, 3, f"obstacles[{k}].lo"), vec(b.hi, 3, f"obstacles[{k}].hi")
-    hlo, hhi = vec(b.half_lo, 3, f"obstacles[{k}].half_lo"), vec(b.half_hi, 3, f"obstacles[{k}].half_hi")
+    vec = lambda x, what: tasks_lib._vec(x, 3, f"{where}: obstacles[{k}].{what}")  # noqa: E731
+    lo, hi, hlo, hhi = vec(b.lo, "lo"), vec(b.hi, "hi"), vec(b.half_lo, "half_lo"), vec(b.half_hi, "half_hi")
     if np.any(lo > hi) or np.any(hlo <= 0) or np.any(hlo > hhi):
       raise ValueError(f"{where}: obstacles[{k}] needs lo <= hi and 0 < half_lo <= half_hi")
-  bm = np.asarray(spec.base_mat, float)
-  if bm.shape != (3, 3) or not np.allclose(bm @ bm.T, np.eye(3), atol=1e-6) or np.linalg.det(bm) < 0:
-    raise ValueError(f"{where}: base_mat must be a rotation matrix")
+  tasks_lib._check_rotation(spec.base_mat, f"{where}: base_mat")
   if not (isinstance(spec.max_iters, int) and spec.max_iters >= 1):
     raise ValueError(f"{where}: max_iters must be a positive int, got {spec.max_iters!r}")
 

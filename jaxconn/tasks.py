@@ -312,6 +312,29 @@ def _vec(x, size: int, what: str) -> np.ndarray:
   return v
 
 
+def _check_pose_range(r, what: str) -> None:
+  """lo / hi (3 each), yaw (2) and tilt of a PoseRegion or scenes.PoseRange."""
+  lo, hi = _vec(r.lo, 3, f"{what}.lo"), _vec(r.hi, 3, f"{what}.hi")
+  yaw = _vec(r.yaw, 2, f"{what}.yaw")
+  if np.any(lo > hi) or yaw[0] > yaw[1]:
+    raise ValueError(f"{what} needs lo <= hi and yaw[0] <= yaw[1]; got lo {r.lo}, hi {r.hi}, "
+                     f"yaw {r.yaw}")
+  if not (math.isfinite(r.tilt) and r.tilt >= 0):
+    raise ValueError(f"{what}.tilt must be >= 0 (rad), got {r.tilt}")
+
+
+def _check_rotation(m, what: str) -> None:
+  bm = np.asarray(m, float)
+  if bm.shape != (3, 3) or not np.allclose(bm @ bm.T, np.eye(3), atol=1e-6) or np.linalg.det(bm) < 0:
+    raise ValueError(f"{what} must be a rotation matrix (3 x 3, orthonormal, det +1)")
+
+
+def _robot_name(d: TaskDef) -> str:
+  """'panda', 'tocabi' or the robot builder's qualified name."""
+  return d.robot if isinstance(d.robot, str) else getattr(d.robot, "__qualname__",
+                                                          type(d.robot).__qualname__)
+
+
 def _check_definition(d: TaskDef) -> None:
   """Checks a definition field by field, then builds and compiles its scene once."""
   where = f"task {d.name!r}"
@@ -354,17 +377,8 @@ def _check_definition(d: TaskDef) -> None:
   r = d.region
   if not isinstance(r, PoseRegion):
     raise ValueError(f"{where}: region must be a PoseRegion, got {type(r).__name__}")
-  lo, hi = _vec(r.lo, 3, f"{where}: region.lo"), _vec(r.hi, 3, f"{where}: region.hi")
-  yaw = _vec(r.yaw, 2, f"{where}: region.yaw")
-  if np.any(lo > hi) or yaw[0] > yaw[1]:
-    raise ValueError(f"{where}: region needs lo <= hi and yaw[0] <= yaw[1]; got lo {r.lo}, "
-                     f"hi {r.hi}, yaw {r.yaw}")
-  if not (math.isfinite(r.tilt) and r.tilt >= 0):
-    raise ValueError(f"{where}: region.tilt must be >= 0 (rad), got {r.tilt}")
-  bm = np.asarray(r.base_mat, float)
-  if bm.shape != (3, 3) or not np.allclose(bm @ bm.T, np.eye(3), atol=1e-6) or np.linalg.det(bm) < 0:
-    raise ValueError(f"{where}: region.base_mat must be a rotation matrix (3 x 3, orthonormal, "
-                     "det +1)")
+  _check_pose_range(r, f"{where}: region")
+  _check_rotation(r.base_mat, f"{where}: region.base_mat")
   if not (isinstance(d.feature_dim, int) and d.feature_dim >= 1):
     raise ValueError(f"{where}: feature_dim must be a positive int, got {d.feature_dim!r}")
   spec, info = _build_spec(d)
@@ -508,8 +522,7 @@ class Task:
         "jnt_range", "jnt_axis", "jnt_pos", "body_pos", "body_quat", "body_parentid", "geom_type",
         "geom_size", "geom_pos", "geom_quat", "geom_bodyid", "site_pos", "site_quat", "site_bodyid",
         "pair_geom1", "pair_geom2")]
-    d = dataclasses.replace(self.definition, robot=self.definition.robot if isinstance(
-        self.definition.robot, str) else getattr(self.definition.robot, "__qualname__", "builder"))
+    d = dataclasses.replace(self.definition, robot=_robot_name(self.definition))
     h = hashlib.sha256(repr(_key(d)).encode())
     for a in arrays:
       h.update(a.tobytes())
@@ -845,7 +858,7 @@ def _add_robot(d: TaskDef, spec: mujoco.MjSpec):
     torso = t["torso"]
   else:
     parts = d.robot(wb)
-    where = f"task {d.name!r}: the robot builder {getattr(d.robot, '__qualname__', d.robot)!r}"
+    where = f"task {d.name!r}: the robot builder {_robot_name(d)!r}"
     if not (isinstance(parts, dict) and isinstance(parts.get("arms"), (list, tuple)) and parts["arms"]):
       raise ValueError(f"{where} must return a dict with a non-empty 'arms' list")
     arms = []
@@ -1071,9 +1084,8 @@ def main(argv=None) -> None:
   for name in names:
     t = get_task(name)
     d = t.definition
-    robot = d.robot if isinstance(d.robot, str) else getattr(d.robot, "__qualname__", "builder")
     arms = f" x{len(d.arms)}" if d.robot == "panda" else ""
-    print(f"| {name} | {robot}{arms} | {d.obj} | {t.n} | {t.m} | {t.manifold_dim} | {t.feature_dim} | "
+    print(f"| {name} | {_robot_name(d)}{arms} | {d.obj} | {t.n} | {t.m} | {t.manifold_dim} | {t.feature_dim} | "
           f"{'yes' if name in scenes.SCENE_SPECS else 'no'} | {d.description} |")
     if a.export:
       os.makedirs(a.export, exist_ok=True)
