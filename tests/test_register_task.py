@@ -19,6 +19,7 @@ import pytest
 
 from jaxconn import bench, scenes, tasks
 from jaxconn import kinematics as kin
+from test_bench import _fake_record
 from test_collision import assert_verdicts_match_mj_collision
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
@@ -224,20 +225,14 @@ def test_scene_cli_and_tables_for_a_registered_task(example, tmp_path):
   s = scenes.load_scenes("ur_cup", tmp_path)
   assert s.start_q.shape[-1] == 6
   # every stored candidate reaches its pose (float64 DH) with the cup upright
-
   for i in range(2):
     for q in s.start_q[i][s.start_mask[i]]:
       p, r = _dh_tool(np.asarray(q, np.float64), example.DH, example.BASE, example.GRIPPER)
       np.testing.assert_allclose(p, s.start_pos[i], atol=2e-3)
       assert r[2, 0] > 1 - 1e-3  # tool x along world z
   for strategy, solved in (("random", {0}), ("joint", {0, 1})):
-    queries = {str(i): {"scene": i, "success": i in solved, "status": "SOLVED" if i in solved else "TIMEOUT",
-                        "time_s": 1.0 if i in solved else None, "path_length": 1.0 if i in solved else None,
-                        "check": None} for i in range(2)}
-    bench._write_json(bench.record_path(tmp_path, "ur_cup", "cbirrt", strategy), {
-        "format": bench.FORMAT, "version": bench.VERSION, "task": "ur_cup", "planner": "cbirrt",
-        "strategy": strategy, "queries": queries, "environment": {"command": "fake"},
-        "settings": {"time_limit": 10.0, "tol": 1e-3, "margin": 5e-3, "planner_config": {"step": 0.1}}})
+    bench._write_json(bench.record_path(tmp_path, "ur_cup", "cbirrt", strategy),
+                      _fake_record("ur_cup", strategy, solved, range(2)))
   written = bench.write_tables(tmp_path)
   assert tmp_path / "table_registered.md" in written and not (tmp_path / "table1.md").exists()
   text = (tmp_path / "table_registered.md").read_text()
