@@ -58,7 +58,9 @@ Storage: one compressed ``<task>.npz`` per task (written atomically) with ``obst
 ``start_mat`` / ``goal_mat`` (S, 3, 3) float64, ``start_q`` / ``goal_q`` (S, K, n) float32
 zero-padded with ``start_mask`` / ``goal_mask`` (S, K) bool (K = the largest candidate set
 in the file), ``tries`` (S,) int (attempts used per scene) and scalar metadata ``task``,
-``seed``, ``attempts``, ``max_iters``, ``margin``, ``format_version``, ``version`` (jaxconn).
+``seed``, ``attempts``, ``max_iters``, ``margin``, ``format_version``, ``version`` (jaxconn),
+``task_fingerprint`` (`Task.fingerprint` at generation: `load_scenes` refuses a file made for an
+earlier definition of the task; files without it, such as the packaged ones, are not checked).
 A ``<task>.json`` summary (timing, candidate statistics, versions) is written next to it.
 
 The files of seed 0 (100 scenes per task) ship with the package under
@@ -344,6 +346,7 @@ class Scenes:
   margin: float = MARGIN
   version: str = ""
   path: str | None = None  # the file it was loaded from
+  task_fingerprint: str = ""  # `Task.fingerprint` of the task the candidates were solved for
 
   def __len__(self) -> int:
     return int(self.obstacles.shape[0])
@@ -400,7 +403,8 @@ class Scenes:
         f, task=np.array(self.task_name), seed=np.array(self.seed),
         attempts=np.array(self.attempts), max_iters=np.array(self.max_iters),
         margin=np.array(self.margin), format_version=np.array(FORMAT_VERSION),
-        version=np.array(self.version), **self.arrays()), mode="wb")
+        version=np.array(self.version), task_fingerprint=np.array(self.task_fingerprint),
+        **self.arrays()), mode="wb")
 
 
 def scenes_path(task_name: str, path: str | os.PathLike | None = None) -> pathlib.Path:
@@ -455,11 +459,17 @@ def load_scenes(task_name: str, path: str | os.PathLike | None = None) -> Scenes
   for name in ("obstacles", "start_pos", "start_mat", "goal_pos", "goal_mat", "start_q", "goal_q"):
     if not np.all(np.isfinite(d[name])):
       raise bad(f"{name} contains NaN or inf")
+  made_for = str(d.get("task_fingerprint", ""))
+  if made_for and made_for != task.fingerprint:
+    raise bad(f"its candidates were solved for an earlier definition of task {task_name!r} (task "
+              f"fingerprint {made_for}, now {task.fingerprint}): their IK solutions and collision "
+              "checks no longer hold")
   tries = d.get("tries", np.ones(s, int))
   return Scenes(task_name, d["obstacles"], d["start_pos"], d["start_mat"], d["goal_pos"], d["goal_mat"],
                 d["start_q"], d["start_mask"], d["goal_q"], d["goal_mask"], tries, seed=int(d["seed"]),
                 attempts=int(d["attempts"]), max_iters=int(d.get("max_iters", 0)),
-                margin=float(d.get("margin", MARGIN)), version=str(d.get("version", "")), path=str(f))
+                margin=float(d.get("margin", MARGIN)), version=str(d.get("version", "")), path=str(f),
+                task_fingerprint=made_for)
 
 
 # ---------------------------------------------------------------------------------------
@@ -547,7 +557,8 @@ def generate_scenes(task_name: str, num: int = 100, seed: int = 0, attempts: int
   gq, gm = pack(2)
   f64 = lambda k: np.stack([np.asarray(o[0][k], np.float64) for o in out])  # noqa: E731
   scenes = Scenes(task_name, f64(0), f64(1), _orthonormal(f64(2)), f64(3), _orthonormal(f64(4)), sq, sm, gq, gm, tries.copy(), seed=int(seed),
-                  attempts=int(attempts), max_iters=max_iters, margin=MARGIN, version=jaxconn.__version__)
+                  attempts=int(attempts), max_iters=max_iters, margin=MARGIN, version=jaxconn.__version__,
+                  task_fingerprint=task.fingerprint)
   if stats is not None:
     nc = scenes.num_candidates()
     stats.update(counts, seconds=time.time() - t0, draws=int(tries.sum()),

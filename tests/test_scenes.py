@@ -95,6 +95,7 @@ def test_save_load_round_trip_and_export(generated, tmp_path):
   for name, a in generated.arrays().items():
     np.testing.assert_array_equal(getattr(loaded, name), a, err_msg=name)
   assert loaded.start_q.dtype == np.float32 and loaded.obstacles.dtype == np.float64
+  assert loaded.task_fingerprint == generated.task_fingerprint == tasks.get_task(TASK).fingerprint
   xml = loaded.export_xml(1, tmp_path / "scene1.xml")
   model = mujoco.MjModel.from_xml_path(xml)
   np.testing.assert_allclose(model.geom_pos[model.geom("obstacle2").id], loaded.obstacles[1, 2, 0], atol=1e-5)  # MJCF: 6 digits
@@ -118,6 +119,13 @@ def test_missing_corrupt_and_wrong_files(generated, tmp_path):
   np.savez(bad, **d)
   with pytest.raises(ValueError, match=r"goal_q has shape .*expected .*regenerate"):
     scenes.load_scenes(TASK, bad)
+  # made for another definition of the task (its fingerprint): refused; no stamp: not checked
+  dataclasses.replace(generated, task_fingerprint="0123456789abcdef").save(bad)
+  with pytest.raises(ValueError, match=r"earlier definition of task 'dual_fixed' \(task fingerprint "
+                     r"0123456789abcdef, now [0-9a-f]{16}\).*regenerate it with"):
+    scenes.load_scenes(TASK, bad)
+  dataclasses.replace(generated, task_fingerprint="").save(bad)
+  assert scenes.load_scenes(TASK, bad).task_fingerprint == ""
 
 
 @pytest.mark.parametrize("name", sorted(scenes.SCENE_SPECS))
