@@ -53,6 +53,11 @@ def summarize(records: dict[int, dict], task: str, strategy: str) -> dict:
     speedup = (float(np.mean([base[s]["time_s"] for s in both])
                      / np.mean([qs[s]["time_s"] for s in both])) if both and k != 1 else None)
     setup = [e["batch"]["setup_s"] for e in qs.values() if e.get("batch")]
+    # the chain of dependent steps of the search that solved a query (lanes=1: its steps)
+    depth = lambda e: e.get("winner_steps", e["steps"])  # noqa: E731
+    depths = np.array([depth(e) for e in qs.values() if e["success"]], float)
+    depth_speedup = (float(np.mean([base[s]["steps"] for s in both])
+                           / np.mean([depth(qs[s]) for s in both])) if both and k != 1 else None)
     rows.append({
         "lanes": k, "queries": len(qs), "solved": int(len(times)),
         "mean_s": float(times.mean()) if len(times) else None,
@@ -61,6 +66,9 @@ def summarize(records: dict[int, dict], task: str, strategy: str) -> dict:
         "std_s": float(times.std()) if len(times) else None,
         "speedup_vs_1": speedup, "common_solved": len(both) if k != 1 else None,
         "iterations_mean": float(np.mean([e["iterations"] for e in qs.values()])) if qs else None,
+        "winner_steps_mean": float(depths.mean()) if len(depths) else None,
+        "winner_steps_median": float(np.median(depths)) if len(depths) else None,
+        "depth_speedup_vs_1": depth_speedup,
         "setup_s_first": float(setup[0]) if setup else None})
   return {"task": task, "strategy": strategy, "paper_mean_s": paper[0],
           "target_s": paper[0] / 10, "rows": rows}
@@ -73,14 +81,23 @@ def markdown(summary: dict, env: dict, command: str, compile_s: float) -> str:
            f"{env['git_commit']}. Programs of every K compiled side by side first: "
            f"{compile_s:.0f} s. Paper (CBiRRT, {summary['strategy']}): "
            f"{summary['paper_mean_s']:.2f} s mean; a tenth: {summary['target_s']:.2f} s.", "",
+           "Steps of the winner: the steps of the lane that solved the query, one per tick, "
+           "the chain of dependent steps a device runs whatever the lanes beside it; where a "
+           "tick of K lanes costs what a tick of one does (a GPU below its throughput), the "
+           "time falls by the depth speed-up.", "",
            "| lanes | solved | mean s | median s | max s | speed-up of the mean vs 1 lane "
-           "(queries both solved) | iterations / query (all lanes) |",
-           "|---|---|---|---|---|---|---|"]
+           "(queries both solved) | iterations / query (all lanes) | steps of the winner, "
+           "mean / median | depth speed-up vs 1 lane |",
+           "|---|---|---|---|---|---|---|---|---|"]
   f = lambda x: "-" if x is None else f"{x:.2f}"
   for r in summary["rows"]:
     sp = "-" if r["speedup_vs_1"] is None else f"{r['speedup_vs_1']:.2f}x ({r['common_solved']})"
+    ds = "-" if r["depth_speedup_vs_1"] is None else f"{r['depth_speedup_vs_1']:.2f}x"
+    depth = ("-" if r["winner_steps_mean"] is None else
+             f"{r['winner_steps_mean']:.0f} / {r['winner_steps_median']:.0f}")
     lines.append(f"| {r['lanes']} | {r['solved']} / {r['queries']} | {f(r['mean_s'])} | "
-                 f"{f(r['median_s'])} | {f(r['max_s'])} | {sp} | {f(r['iterations_mean'])} |")
+                 f"{f(r['median_s'])} | {f(r['max_s'])} | {sp} | {f(r['iterations_mean'])} | "
+                 f"{depth} | {ds} |")
   return "\n".join(lines) + "\n"
 
 

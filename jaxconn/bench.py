@@ -60,7 +60,9 @@ waypoints (the path file relative to the out dir, or null; ``load_path`` reads i
 before session 14 stored plain .npy), obstacles
 [[centre, half], ...], scene_xml (relative), batch {queries, elapsed_s,
 postprocess_s, capacity (tree slots at the end), grow_s, setup_s (before the clock:
-transfers, initialisation, compilation)}, check (null or a ``PathChecker`` report)}. Records are
+transfers, initialisation, compilation)}, check (null or a ``PathChecker`` report)}; with
+``--lanes K`` > 1 also winner_steps (the steps of the lane that solved it; ``iterations`` and
+``steps`` sum the K lanes). Records are
 rewritten atomically after every batch; finished scenes are skipped when the
 command is re-run (resume). ``upgrades`` (optional) lists raises of the tree
 capacity ceiling on resume and the FULL queries re-planned for them.
@@ -715,6 +717,8 @@ def _store(rec, q: Query, task_name, scenes, xml_path, out, result, n_start, n_g
                  time_s=_finite(res.time_s[b]), iterations=int(res.iterations[b]),
                  steps=int(res.steps[b]), path_length=_finite(res.path_length[b]),
                  num_waypoints=int(len(path)), waypoints=rel, batch=info)
+    if getattr(res, "lanes", 1) > 1 and getattr(res, "winner_steps", None) is not None:
+      entry["winner_steps"] = int(res.winner_steps[b])  # steps: all lanes together
   rec["queries"][str(q.scene)] = entry
 
 

@@ -364,7 +364,9 @@ def test_lanes_reach_the_planner_and_the_settings(tmp_path, fo_scenes):
 
   def fake_plan(fns, cfg, starts, goals, params, lower, upper, keys, **kw):
     seen.append(kw.get("lanes"))
-    return fake_result(starts, goals, np.ones(len(starts), bool), fail=0)
+    res = fake_result(starts, goals, np.ones(len(starts), bool), fail=0)
+    k = kw.get("lanes", 1)
+    return dataclasses.replace(res, lanes=k, winner_steps=res.steps - 5 if k > 1 else res.steps)
 
   kw = dict(strategies=("joint",), num_scenes=1, time_limit=1.0, scenes=fo_scenes, check=0,
             progress=False, plan_fn=fake_plan)
@@ -376,6 +378,9 @@ def test_lanes_reach_the_planner_and_the_settings(tmp_path, fo_scenes):
   rec = lambda d: json.loads(bench.record_path(tmp_path / d, "fixed_orientation", "cbirrt",
                                                "joint").read_text())
   assert rec("k4")["settings"]["lanes"] == 4 and "lanes" not in rec("k1")["settings"]
+  # the winning lane's steps beside the all-lanes sum; none without lanes
+  assert [(q["steps"], q["winner_steps"]) for q in rec("k4")["queries"].values()] == [(9, 4)]
+  assert "winner_steps" not in rec("k1")["queries"]["0"]
   with pytest.raises(bench.BenchError):
     bench.run_task("fixed_orientation", out=tmp_path / "k4", lanes=2, **kw)
   with pytest.raises(ValueError, match="lanes"):

@@ -224,6 +224,7 @@ def test_lanes_solve_each_query_with_its_fastest_lane():
       assert res.success[b] and res.status[b] == cbirrt.Status.SOLVED
       np.testing.assert_array_equal(res.paths[b], ref.paths[win])
       np.testing.assert_array_equal(res.tree_sizes[b], ref.tree_sizes[win])
+      assert res.winner_steps[b] == ref.steps[win] < res.steps[b]  # steps: all lanes
       # The other lanes stopped when the winner was seen solved: no more work
       # than running them to the end, at least the winner's own.
       assert ref.iterations[win] <= res.iterations[b] <= ref.iterations[row].sum()
@@ -237,6 +238,7 @@ def test_lanes_solve_each_query_with_its_fastest_lane():
              for b in (0, 2))
   one = cbirrt.plan(toy.SPHERE, CFG, starts, goals, scene, -LIM3, LIM3, keys,
                     max_iters=budget, lanes=1)  # lane 0 alone: the plain planner
+  np.testing.assert_array_equal(one.winner_steps, one.steps)
   for b in range(len(gaps)):
     np.testing.assert_array_equal(one.paths[b], ref.paths[b * lanes])
   for bad in (0, -1, 1.5, True):

@@ -11,15 +11,21 @@ sys.path.insert(0, str(ROOT / "bench"))
 import lanes  # noqa: E402
 
 
-def _rec(times, iterations=10):
-  """scene -> time (None: unsolved) -> a record with those queries."""
-  return {"queries": {str(s): {"success": t is not None, "time_s": t, "iterations": iterations,
-                               "batch": {"setup_s": 5.0}} for s, t in times.items()}}
+def _rec(times, iterations=10, steps=None):
+  """scene -> time (None: unsolved) -> a record with those queries; ``steps``: scene ->
+  (steps, winner_steps or None)."""
+  qs = {str(s): {"success": t is not None, "time_s": t, "iterations": iterations,
+                 "steps": 100, "batch": {"setup_s": 5.0}} for s, t in times.items()}
+  for s, (total, winner) in (steps or {}).items():
+    qs[str(s)]["steps"] = total
+    if winner is not None:
+      qs[str(s)]["winner_steps"] = winner
+  return {"queries": qs}
 
 
 def test_summary_by_hand():
-  records = {1: _rec({0: 4.0, 1: 8.0, 2: None}, 10),
-             8: _rec({0: 1.0, 1: None, 2: 3.0}, 40)}
+  records = {1: _rec({0: 4.0, 1: 8.0, 2: None}, 10, {0: (300, None), 1: (500, None)}),
+             8: _rec({0: 1.0, 1: None, 2: 3.0}, 40, {0: (960, 60), 2: (800, 90)})}
   s = lanes.summarize(records, "dual_fixed", "joint")
   assert s["paper_mean_s"] == pytest.approx(56.163) and s["target_s"] == pytest.approx(5.6163)
   one, eight = s["rows"]
@@ -29,10 +35,14 @@ def test_summary_by_hand():
   # Only scene 0 is solved by both: 4.0 / 1.0.
   assert eight["solved"] == 2 and eight["mean_s"] == 2.0 and eight["common_solved"] == 1
   assert eight["speedup_vs_1"] == 4.0 and eight["iterations_mean"] == 40
+  # the chain depth: lanes=1 its steps (300, 500), lanes=8 the winners' (60, 90); scene 0: 300 / 60
+  assert (one["winner_steps_mean"], one["winner_steps_median"]) == (400, 400)
+  assert (eight["winner_steps_mean"], eight["depth_speedup_vs_1"]) == (75, 5.0)
+  assert one["depth_speedup_vs_1"] is None
   text = lanes.markdown(s, {"device": "cpu: cpu x1", "jax": "0", "mujoco": "0",
                             "git_commit": "abc"}, "python bench/lanes.py", 12.0)
-  assert "| 8 | 2 / 3 | 2.00 | 2.00 | 3.00 | 4.00x (1) | 40.00 |" in text
-  assert "| 1 | 2 / 3 | 6.00 | 6.00 | 8.00 | - | 10.00 |" in text
+  assert "| 8 | 2 / 3 | 2.00 | 2.00 | 3.00 | 4.00x (1) | 40.00 | 75 / 75 | 5.00x |" in text
+  assert "| 1 | 2 / 3 | 6.00 | 6.00 | 8.00 | - | 10.00 | 400 / 400 | - |" in text
 
 
 def test_nothing_solved_and_bad_lanes(capsys):

@@ -249,6 +249,10 @@ class PlanResult:
   grow_s: float = 0.0      # wall time spent growing trees and compiling for them.
   setup_s: float = 0.0     # wall time before the clock started (transfers, init, compilation).
   lanes: int = 1           # searches per query (``plan(lanes=K)``); arrays are per query.
+  # (B,) steps of the search that gave the result: with lanes, the winning lane's (``steps``
+  # sums all lanes). A search takes one step per tick, so this is the length of the chain of
+  # dependent steps a device runs for the query, whatever the lanes beside it.
+  winner_steps: np.ndarray | None = None
 
   @property
   def path_len(self) -> np.ndarray:
@@ -1081,6 +1085,7 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
   if lanes == 1:
     paths, status = _postprocess(static, compiled, state, params, lower, upper, status)
     status, paths, time_s = status[:num], paths[:num], time_s[:num]
+    winner_steps = steps
   else:  # post-process each query's winning lane only
     win = _winners(status[:num], steps, lanes)
     paths, win_status = _postprocess(
@@ -1088,7 +1093,7 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
         _take(params, win, params_axes), lower, upper, status[win])
     by_query = _query_status(status[:num], lanes)
     status = np.where(by_query == Status.SOLVED, win_status, by_query)
-    time_s, tree_sizes = time_s[win], tree_sizes[win]
+    time_s, tree_sizes, winner_steps = time_s[win], tree_sizes[win], steps[win]
     iterations = iterations.reshape(-1, lanes).sum(1)
     steps = steps.reshape(-1, lanes).sum(1)
   success = status == Status.SOLVED
@@ -1100,4 +1105,5 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
       iterations=iterations, steps=steps, tree_sizes=tree_sizes,
       paths=paths, path_length=lengths, elapsed_s=elapsed,
       postprocess_s=time.perf_counter() - post_start,
-      capacity=static[1].capacity, grow_s=grow_s, setup_s=setup_s, lanes=lanes)
+      capacity=static[1].capacity, grow_s=grow_s, setup_s=setup_s, lanes=lanes,
+      winner_steps=winner_steps)
