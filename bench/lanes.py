@@ -41,6 +41,11 @@ from jaxconn._io import atomic_write
 # pylint: enable=g-import-not-at-top,wrong-import-position
 
 
+def _depth(entry: dict) -> int:
+  """The chain of dependent steps of the search that solved a query (lanes=1: its steps)."""
+  return entry.get("winner_steps", entry["steps"])
+
+
 def summarize(records: dict[int, dict], task: str, strategy: str) -> dict:
   """{K: benchmark record} -> per-K latency statistics (times of solved queries)."""
   paper = bench.PAPER_CBIRRT.get(task, {}).get(strategy, (np.nan, np.nan, np.nan))
@@ -53,11 +58,9 @@ def summarize(records: dict[int, dict], task: str, strategy: str) -> dict:
     speedup = (float(np.mean([base[s]["time_s"] for s in both])
                      / np.mean([qs[s]["time_s"] for s in both])) if both and k != 1 else None)
     setup = [e["batch"]["setup_s"] for e in qs.values() if e.get("batch")]
-    # the chain of dependent steps of the search that solved a query (lanes=1: its steps)
-    depth = lambda e: e.get("winner_steps", e["steps"])  # noqa: E731
-    depths = np.array([depth(e) for e in qs.values() if e["success"]], float)
-    depth_speedup = (float(np.mean([base[s]["steps"] for s in both])
-                           / np.mean([depth(qs[s]) for s in both])) if both and k != 1 else None)
+    depths = np.array([_depth(e) for e in qs.values() if e["success"]], float)
+    depth_speedup = (float(np.mean([_depth(base[s]) for s in both])
+                           / np.mean([_depth(qs[s]) for s in both])) if both and k != 1 else None)
     rows.append({
         "lanes": k, "queries": len(qs), "solved": int(len(times)),
         "mean_s": float(times.mean()) if len(times) else None,

@@ -717,6 +717,7 @@ def _store(rec, q: Query, task_name, scenes, xml_path, out, result, n_start, n_g
                  time_s=_finite(res.time_s[b]), iterations=int(res.iterations[b]),
                  steps=int(res.steps[b]), path_length=_finite(res.path_length[b]),
                  num_waypoints=int(len(path)), waypoints=rel, batch=info)
+    # (getattr: the OMPL peer's results are namespaces of one search each, without lanes)
     if getattr(res, "lanes", 1) > 1 and getattr(res, "winner_steps", None) is not None:
       entry["winner_steps"] = int(res.winner_steps[b])  # steps: all lanes together
   rec["queries"][str(q.scene)] = entry

@@ -515,7 +515,7 @@ class Task:
   def fingerprint(self) -> str:
     """sha256 (16 hex digits) of what the task is: its definition (a robot builder by name) and
     the compiled model's kinematics, limits, geometry and collision pairs (rounded to 1e-9), so
-    that a dataset made for an earlier definition of a task is recognised as stale."""
+    that a dataset or scene file made for an earlier definition of a task is recognised as stale."""
     import hashlib  # pylint: disable=g-import-not-at-top
     m = self.model
     arrays = [np.round(np.asarray(getattr(m, k), float), 9) for k in (
