@@ -97,6 +97,79 @@ def _compose(a, b):
   return a[0] + a[1] @ b[0], a[1] @ b[1]
 
 
+@dataclasses.dataclass(frozen=True)
+class ObjectGeom:
+  """A collision primitive of a `HeldObject`, in the object's frame.
+
+  ``type``: ``'box'`` (``size`` = its 3 half sizes, centred at ``pos`` and turned by the unit
+  quaternion ``quat``, w first), ``'capsule'`` (``size`` = (radius,), its axis from
+  ``fromto[:3]`` to ``fromto[3:]``) or ``'sphere'`` (``size`` = (radius,), centred at ``pos``):
+  the primitives `jaxconn.collision` computes.
+  """
+  name: str
+  type: str
+  size: tuple
+  pos: tuple = (0.0, 0.0, 0.0)
+  quat: tuple = (1.0, 0.0, 0.0, 0.0)
+  fromto: tuple | None = None
+
+
+@dataclasses.dataclass(frozen=True)
+class HeldObject:
+  """A held object of your own, for ``TaskDef.obj`` (the paper's are ``'cup'``, ``'tray'`` and
+  ``'chair'``).
+
+  ``grasps``: one ``(position (3,), rotation (3 x 3))`` per arm, reference arm first: the arm's
+  tool frame (its ``tcp`` site) in the object frame. The object hangs from the reference hand
+  at the inverse of the first grasp; with two or more grasps the others make the closed chain
+  (tool i relative to the reference tool is ``inv(grasps[0]) o grasps[i]``). ``geoms``: its
+  collision primitives (`ObjectGeom`, names unlike the robot's and the boxes'). ``up_axis``:
+  the object-frame axis (0 = x, 1 = y, 2 = z) that ``fixed_orientation=True`` keeps along
+  world +z. One grasp needs ``fixed_orientation=True`` (otherwise nothing is constrained).
+  """
+  name: str
+  grasps: tuple
+  geoms: tuple = ()
+  up_axis: int = 2
+
+
+# The paper's objects as (object in the reference tool frame, tool i in the reference tool
+# frame, up axis, collision geoms, colour).
+def _builtin_object(obj: str):
+  if obj == "tray":
+    (xp, xm), (cp, cm) = tray_geometry()
+    return (xp, xm), [(cp, cm)], 2, [ObjectGeom("tray", "box", TRAY_HALF)], [0.6, 0.4, 0.2, 1]
+  if obj == "cup":
+    return ((np.zeros(3), np.eye(3)), [], 0,
+            [ObjectGeom("cup", "capsule", (0.03,), fromto=(-0.05, 0, 0, 0.05, 0, 0))], [0.2, 0.5, 0.9, 1])
+  g_ref = CHAIR_GRASPS[0]
+  legs = [ObjectGeom(f"chair_leg{k}", "capsule", (0.015,),
+                     fromto=(0.2 * sx, 0.2 * sy, -0.015, 0.2 * sx, 0.2 * sy, -0.25))
+          for k, (sx, sy) in enumerate(((1, 1), (1, -1), (-1, 1), (-1, -1)))]
+  return (_inv(*g_ref), [_compose(_inv(*g_ref), g) for g in CHAIR_GRASPS[1:]], 2,
+          [ObjectGeom("chair_seat", "box", (0.225, 0.225, 0.015)),
+           ObjectGeom("chair_back", "box", (0.015, 0.12, 0.125), pos=(-0.21, 0, 0.14))] + legs,
+          [0.5, 0.3, 0.1, 1])
+
+
+def _object_parts(obj):
+  """A definition's ``obj`` -> (object in the reference tool frame (pos, mat), [tool i in the
+  reference tool frame (pos, mat)], up axis, [ObjectGeom], rgba)."""
+  if isinstance(obj, str):
+    return _builtin_object(obj)
+  grasps = [(np.asarray(p, float), np.asarray(r, float)) for p, r in obj.grasps]
+  ref_inv = _inv(*grasps[0])
+  return ref_inv, [_compose(ref_inv, g) for g in grasps[1:]], obj.up_axis, list(obj.geoms), [0.55, 0.45, 0.7, 1]
+
+
+def _object_name(obj) -> str:
+  return obj if isinstance(obj, str) else obj.name
+
+
+def _num_holding_arms(obj) -> int:
+  return OBJECTS[obj] if isinstance(obj, str) else len(obj.grasps)
+
+
 # ---------------------------------------------------------------------------------------
 @dataclasses.dataclass(frozen=True)
 class Box:
@@ -124,9 +197,10 @@ class TaskDef:
   base yaw)``, reference arm first), ``'tocabi'`` (Tocabi's upper body; ``arms`` empty) or a
   callable ``robot(worldbody) -> {"arms": [...], "torso": [...]}`` that adds your own robot to
   the `mujoco.MjSpec`'s world body (``arms`` empty; see `register_task` for the contract).
-  ``obj``: the held object, ``'cup'`` (one arm), ``'tray'`` (two arms, closed chain) or
-  ``'chair'`` (three arms). ``fixed_orientation``: add the level-object constraint (cup
-  upright / tray level). ``mount``: boxes that are always present (layer ``'mount'``);
+  ``obj``: the held object, ``'cup'`` (one arm), ``'tray'`` (two arms, closed chain),
+  ``'chair'`` (three arms) or a `HeldObject` of your own (its grasps, geoms and up axis).
+  ``fixed_orientation``: add the level-object constraint (cup upright / tray level / the
+  object's ``up_axis`` along world +z). ``mount``: boxes that are always present (layer ``'mount'``);
   ``scene``: the benchmark's fixed geometry (layer ``'scene'``, off while generating
   datasets). ``region``: where the dataset's object poses are sampled. ``feature_dim``: the
   encoder's output size.
@@ -135,7 +209,7 @@ class TaskDef:
   description: str
   robot: Any                     # 'panda', 'tocabi' or a robot builder (callable)
   arms: tuple                    # panda: ((prefix, pos, yaw), ...) reference first
-  obj: str                       # 'cup', 'tray' or 'chair'
+  obj: Any                       # 'cup', 'tray', 'chair' or a HeldObject
   fixed_orientation: bool
   mount: tuple                   # Box(layer='mount')
   scene: tuple                   # Box(layer='scene')
@@ -222,8 +296,8 @@ def register_task(definition: TaskDef, scene_spec=None, *, replace: bool = False
     - ``links``: ``[(body name, [collision geom names]), ...]`` from the base to the hand;
       collision geoms are spheres, capsules or boxes (what `jaxconn.collision` computes),
     - ``tcp``: the tool site, whose frame follows the Panda's ``tcp`` convention (z out of the
-      hand: the object grasps of `tray_geometry` / `CHAIR_GRASPS` and the cup's upright axis,
-      tool x, are written in it),
+      hand: the object grasps of `tray_geometry` / `CHAIR_GRASPS` / a `HeldObject` and the
+      cup's upright axis, tool x, are written in it),
   and optionally the collision rules, by link index: ``object_links`` (not checked against
   the held object; default the last link), ``static_links`` (not checked against the mount,
   scene and obstacle boxes; default none), ``torso_links`` (not checked against the torso;
@@ -335,16 +409,64 @@ def _robot_name(d: TaskDef) -> str:
                                                           type(d.robot).__qualname__)
 
 
+def _check_object(o: HeldObject, where: str) -> None:
+  """A `HeldObject`'s grasps, up axis and geoms (the compiled model checks the rest)."""
+  where = f"{where}: object {o.name!r}"
+  if not (isinstance(o.name, str) and _NAME.match(o.name)):
+    raise ValueError(f"{where}: its name must be an identifier (letters, digits, _)")
+  if not (isinstance(o.grasps, (tuple, list)) and o.grasps):
+    raise ValueError(f"{where}: grasps must be a non-empty tuple of (position, rotation), one "
+                     "per arm holding it, reference arm first")
+  for k, g in enumerate(o.grasps):
+    if not (isinstance(g, (tuple, list)) and len(g) == 2):
+      raise ValueError(f"{where}: grasps[{k}] must be (position (3,), rotation (3 x 3)), got {g!r}")
+    _vec(g[0], 3, f"{where}: grasps[{k}] position")
+    _check_rotation(g[1], f"{where}: grasps[{k}] rotation")
+  if o.up_axis not in (0, 1, 2) or isinstance(o.up_axis, bool):
+    raise ValueError(f"{where}: up_axis must be 0, 1 or 2 (the object-frame x, y or z axis that "
+                     f"fixed_orientation keeps up), got {o.up_axis!r}")
+  names = set()
+  for k, g in enumerate(o.geoms):
+    if not isinstance(g, ObjectGeom):
+      raise ValueError(f"{where}: geoms[{k}] must be a jaxconn.tasks.ObjectGeom, got {g!r}")
+    what = f"{where}: geom {g.name!r}"
+    if not (isinstance(g.name, str) and g.name) or g.name in names:
+      raise ValueError(f"{what}: geom names must be non-empty and differ")
+    names.add(g.name)
+    if g.type not in ("box", "capsule", "sphere"):
+      raise ValueError(f"{what}: type must be 'box', 'capsule' or 'sphere' (what the collision "
+                       f"model computes), got {g.type!r}")
+    size = np.asarray(g.size, float).reshape(-1)
+    want = 3 if g.type == "box" else 1
+    if size.shape != (want,) or not np.all(np.isfinite(size)) or np.any(size <= 0):
+      raise ValueError(f"{what}: a {g.type} needs size = {want} positive number(s) "
+                       f"({'half sizes' if want == 3 else 'the radius'}), got {g.size!r}")
+    _vec(g.pos, 3, f"{what} pos")
+    if np.linalg.norm(_vec(g.quat, 4, f"{what} quat")) < 1e-9:
+      raise ValueError(f"{what}: quat must be a non-zero quaternion (w, x, y, z)")
+    if g.type == "capsule":
+      if g.fromto is None:
+        raise ValueError(f"{what}: a capsule needs fromto = its axis' two end points (6 numbers)")
+      ft = _vec(g.fromto, 6, f"{what} fromto")
+      if np.linalg.norm(ft[3:] - ft[:3]) < 1e-9:
+        raise ValueError(f"{what}: fromto's end points coincide; use a sphere")
+    elif g.fromto is not None:
+      raise ValueError(f"{what}: fromto is for capsules; a {g.type} is placed by pos")
+
+
 def _check_definition(d: TaskDef) -> None:
   """Checks a definition field by field, then builds and compiles its scene once."""
   where = f"task {d.name!r}"
   if not isinstance(d.description, str):
     raise ValueError(f"{where}: description must be a string")
-  if d.obj not in OBJECTS:
-    raise ValueError(f"{where}: unknown object {d.obj!r}; valid: {', '.join(OBJECTS)}")
-  if d.obj == "cup" and not d.fixed_orientation:
-    raise ValueError(f"{where}: a cup held by one arm is constrained only by fixed_orientation=True "
-                     "(without it the task has no constraint)")
+  if isinstance(d.obj, HeldObject):
+    _check_object(d.obj, where)
+  elif not (isinstance(d.obj, str) and d.obj in OBJECTS):
+    raise ValueError(f"{where}: unknown object {d.obj!r}; valid: {', '.join(OBJECTS)}, or a "
+                     "jaxconn.tasks.HeldObject of your own")
+  if _num_holding_arms(d.obj) == 1 and not d.fixed_orientation:
+    raise ValueError(f"{where}: the {_object_name(d.obj)} is held by one arm, so only "
+                     "fixed_orientation=True constrains it (without it the task has no constraint)")
   if d.robot == "panda":
     if not (isinstance(d.arms, tuple) and d.arms):
       raise ValueError(f"{where}: robot 'panda' needs arms = ((prefix, base position, base yaw), ...)")
@@ -492,12 +614,10 @@ class Task:
       self.constraints.append(cons.ClosedChain(tuple(range(len(self.tool_sites))),
                                                np.stack([r[0] for r in self.rel]),
                                                np.stack([r[1] for r in self.rel])))
+    self.up_axis = info["up_axis"]                  # object axis that fixed_orientation keeps up
     self.axis_up = None
-    if d.fixed_orientation:
-      if d.obj == "cup":
-        self.axis_up = cons.AxisUp(0, 0, np.eye(3))
-      else:
-        self.axis_up = cons.AxisUp(0, 2, self.obj_in_ref[1])
+    if d.fixed_orientation:  # the cup's axis is its x axis (= its tool's), the tray's normal its z
+      self.axis_up = cons.AxisUp(0, self.up_axis, self.obj_in_ref[1])
       self.constraints.append(self.axis_up)
     self.m = sum(c.dim for c in self.constraints)
     self.manifold_dim = self.n - self.m
@@ -886,9 +1006,9 @@ def _add_robot(d: TaskDef, spec: mujoco.MjSpec):
     a.setdefault("torso_links", (0,))
     a.setdefault("self_gap", 3)
     out.append(a)
-  if len(out) != OBJECTS[d.obj]:
-    raise ValueError(f"task {d.name!r}: the {d.obj} is held by {OBJECTS[d.obj]} arm(s), the robot "
-                     f"has {len(out)}")
+  if len(out) != _num_holding_arms(d.obj):
+    raise ValueError(f"task {d.name!r}: the {_object_name(d.obj)} is held by "
+                     f"{_num_holding_arms(d.obj)} arm(s) (one grasp each), the robot has {len(out)}")
   return out, torso
 
 
@@ -905,17 +1025,8 @@ def _build_spec(d: TaskDef):
   info = {"arms": arms, "torso": torso}
 
   # The held object: a body under the reference hand at tool o X.
-  if d.obj == "tray":
-    (xp, xm), (cp, cm) = tray_geometry()
-    rel = [(cp, cm)]
-  elif d.obj == "cup":
-    xp, xm = np.zeros(3), np.eye(3)
-    rel = []
-  else:
-    g_ref = CHAIR_GRASPS[0]
-    xp, xm = _inv(*g_ref)
-    rel = [_compose(_inv(*g_ref), g) for g in CHAIR_GRASPS[1:]]
-  info["obj_in_ref"], info["rel"] = (xp, xm), rel
+  (xp, xm), rel, up_axis, geoms, rgba = _object_parts(d.obj)
+  info["obj_in_ref"], info["rel"], info["up_axis"] = (xp, xm), rel, up_axis
   ref_tcp = spec.site(arms[0]["tcp"])
   hand_body = ref_tcp.parent
   t_pos = np.asarray(ref_tcp.pos, float)
@@ -923,26 +1034,24 @@ def _build_spec(d: TaskDef):
   obj = hand_body.add_body(name="object_body", pos=list(t_pos + t_mat @ xp), quat=list(mat_to_quat(t_mat @ xm)))
   obj.add_site(name="object", size=[0.01, 0, 0], group=4, rgba=[0, 0, 1, 1])
   obj_caps, obj_boxes = [], []
-  if d.obj == "tray":
-    obj.add_geom(name="tray", type=mujoco.mjtGeom.mjGEOM_BOX, size=list(TRAY_HALF), rgba=[0.6, 0.4, 0.2, 1],
-                 contype=0, conaffinity=0, group=panda.COLLISION_GROUP)
-    obj_boxes.append("tray")
-  elif d.obj == "cup":
-    obj.add_geom(name="cup", type=mujoco.mjtGeom.mjGEOM_CAPSULE, size=[0.03, 0, 0], fromto=[-0.05, 0, 0, 0.05, 0, 0],
-                 rgba=[0.2, 0.5, 0.9, 1], contype=0, conaffinity=0, group=panda.COLLISION_GROUP)
-    obj_caps.append("cup")
-  else:
-    obj.add_geom(name="chair_seat", type=mujoco.mjtGeom.mjGEOM_BOX, size=[0.225, 0.225, 0.015],
-                 rgba=[0.5, 0.3, 0.1, 1], contype=0, conaffinity=0, group=panda.COLLISION_GROUP)
-    obj.add_geom(name="chair_back", type=mujoco.mjtGeom.mjGEOM_BOX, pos=[-0.21, 0, 0.14], size=[0.015, 0.12, 0.125],
-                 rgba=[0.5, 0.3, 0.1, 1], contype=0, conaffinity=0, group=panda.COLLISION_GROUP)
-    obj_boxes += ["chair_seat", "chair_back"]
-    for k, (sx, sy) in enumerate(((1, 1), (1, -1), (-1, 1), (-1, -1))):
-      name = f"chair_leg{k}"
-      obj.add_geom(name=name, type=mujoco.mjtGeom.mjGEOM_CAPSULE, size=[0.015, 0, 0],
-                   fromto=[0.2 * sx, 0.2 * sy, -0.015, 0.2 * sx, 0.2 * sy, -0.25], rgba=[0.5, 0.3, 0.1, 1],
-                   contype=0, conaffinity=0, group=panda.COLLISION_GROUP)
-      obj_caps.append(name)
+  taken = {x.name for x in spec.geoms}
+  for g in geoms:
+    if g.name in taken or g.name.startswith("obstacle") or g.name in {b.name for b in d.mount + d.scene}:
+      raise ValueError(f"task {d.name!r}: object geom {g.name!r} has the name of another geom "
+                       "(the robot's, a box's or an obstacle's); rename it")
+    kw = dict(name=g.name, rgba=rgba, contype=0, conaffinity=0, group=panda.COLLISION_GROUP)
+    if g.type == "box":
+      obj.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, size=[float(v) for v in g.size],
+                   pos=[float(v) for v in g.pos], quat=[float(v) for v in g.quat], **kw)
+      obj_boxes.append(g.name)
+    elif g.type == "capsule":
+      obj.add_geom(type=mujoco.mjtGeom.mjGEOM_CAPSULE, size=[float(g.size[0]), 0, 0],
+                   fromto=[float(v) for v in g.fromto], **kw)
+      obj_caps.append(g.name)
+    else:  # sphere
+      obj.add_geom(type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[float(g.size[0]), 0, 0],
+                   pos=[float(v) for v in g.pos], **kw)
+      obj_caps.append(g.name)
   info["obj_caps"], info["obj_boxes"] = obj_caps, obj_boxes
 
   boxes = list(d.mount) + list(d.scene)
@@ -1085,7 +1194,7 @@ def main(argv=None) -> None:
     t = get_task(name)
     d = t.definition
     arms = f" x{len(d.arms)}" if d.robot == "panda" else ""
-    print(f"| {name} | {_robot_name(d)}{arms} | {d.obj} | {t.n} | {t.m} | {t.manifold_dim} | {t.feature_dim} | "
+    print(f"| {name} | {_robot_name(d)}{arms} | {_object_name(d.obj)} | {t.n} | {t.m} | {t.manifold_dim} | {t.feature_dim} | "
           f"{'yes' if name in scenes.SCENE_SPECS else 'no'} | {d.description} |")
     if a.export:
       os.makedirs(a.export, exist_ok=True)

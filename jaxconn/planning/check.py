@@ -67,7 +67,7 @@ class PathChecker:
                 for p, r in task.rel]
     self.axis = None  # pinned axis of the object site, or None
     if task.definition.fixed_orientation:
-      self.axis = 0 if task.definition.obj == "cup" else 2
+      self.axis = int(task.up_axis)
     self.object = self.model.site("object").id
     self.lower = self.model.jnt_range[:, 0].copy()
     self.upper = self.model.jnt_range[:, 1].copy()
