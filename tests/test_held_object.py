@@ -4,14 +4,16 @@ hand-computed grasps and MuJoCo's C API (`mj_kinematics`, `mj_collision`, `PathC
 objects are refused with the problem named."""
 
 import dataclasses
+import importlib.util
 import math
+import pathlib
 
 import jax
 import jax.numpy as jnp
 import numpy as np
 import pytest
 
-from jaxconn import tasks
+from jaxconn import scenes, tasks
 from jaxconn.planning import check as check_lib
 from test_collision import assert_verdicts_match_mj_collision
 
@@ -40,9 +42,9 @@ def _register(name, base, obj, **change):
 
 @pytest.fixture(scope="module")
 def bar_task():
-  task = _register("dual_bar", "dual_fixed", BAR)
+  task = _register("dual_bar_t", "dual_fixed", BAR)
   yield task
-  tasks.unregister_task("dual_bar")
+  tasks.unregister_task("dual_bar_t")
 
 
 def _projected(task, keep, seed=0):
@@ -186,3 +188,19 @@ def test_one_grasp_needs_fixed_orientation():
                           fixed_orientation=False)
   with pytest.raises(ValueError, match="the mug is held by one arm.*no constraint"):
     tasks.register_task(d)
+
+
+def test_the_dual_bar_example_registers_and_configures():
+  path = pathlib.Path(__file__).resolve().parents[1] / "configs" / "examples" / "dual_bar.py"
+  spec = importlib.util.spec_from_file_location("dual_bar_example", path)
+  module = importlib.util.module_from_spec(spec)
+  spec.loader.exec_module(module)
+  try:
+    task = tasks.get_task("dual_bar")
+    assert (task.n, task.m, task.manifold_dim, task.up_axis) == (14, 8, 6, 2)
+    np.testing.assert_allclose(task.rel[0][0], [0.0, 0.4, 0.0], atol=1e-12)
+    cfg = module.get_config("quick")
+    assert (cfg.task, cfg.meta.dof, cfg.meta.manifold_dim, cfg.model.feature_dim) == ("dual_bar", 14, 6, 64)
+    assert scenes.SCENE_SPECS["dual_bar"] == scenes.SCENE_SPECS["dual_fixed"]
+  finally:
+    tasks.unregister_task("dual_bar")
