@@ -1,7 +1,7 @@
 """Re-select a benchmark record's start/goal pairs and compare them with the record's.
 
     python bench/check_pairs.py DIR TASK [--planner cbirrt] [--strategy feature,joint,random]
-                                [--checkpoint RUN]
+                                [--checkpoint RUN] [--scenes-path FILE]
 
 The records of ``python -m jaxconn.bench`` keep the pair each query planned, not the model
 bundle that picked it (bundles are tens of MB and stay in ``runs/``). When a bundle is gone
@@ -79,13 +79,17 @@ def check_pairs(folder, task_name: str, *, planner: str = "cbirrt",
 def main(argv: Sequence[str] | None = None) -> int:
   p = argparse.ArgumentParser(prog="python bench/check_pairs.py",
                               description=__doc__.split("\n\n")[0])
-  bench.add_record_args(p)
+  bench.add_record_args(p, scenes_path=True)
   p.add_argument("--checkpoint", default=None,
                  help="the feature model (run dir or bundle); default: the record's")
   args = p.parse_args(argv)
   strategies = bench.record_strategies(p, args.strategy)
+  try:
+    scenes = bench.load_scenes(args.task, args.scenes_path)
+  except bench.BenchError as e:
+    p.error(str(e))
   result = check_pairs(args.folder, args.task, planner=args.planner, strategies=strategies,
-                       checkpoint=args.checkpoint)
+                       checkpoint=args.checkpoint, scenes=scenes)
   for s, r in result.items():
     line = f"{args.task} {args.planner} {s}: {r['same']}/{r['n']} scenes pick the recorded pair"
     if r["differ"]:

@@ -1,7 +1,7 @@
 """Re-check every solved path of a benchmark record with MuJoCo's C API alone.
 
     python bench/check_paths.py DIR TASK [--planner cbirrt] [--strategy feature,joint,random]
-                                [--scenes N]
+                                [--scenes N] [--scenes-path FILE]
 
 ``python -m jaxconn.bench`` re-checks a seeded sample of its solved paths while it runs (the
 tables' "Check" column). This script checks all of them afterwards, from what a record keeps:
@@ -76,12 +76,16 @@ def check_paths(folder, task_name: str, *, planner: str = "cbirrt",
 def main(argv: Sequence[str] | None = None) -> int:
   p = argparse.ArgumentParser(prog="python bench/check_paths.py",
                               description=__doc__.split("\n\n")[0])
-  bench.add_record_args(p)
+  bench.add_record_args(p, scenes_path=True)
   p.add_argument("--scenes", type=int, default=None, help="only scenes below this index")
   args = p.parse_args(argv)
   strategies = bench.record_strategies(p, args.strategy)
+  try:
+    scenes = bench.load_scenes(args.task, args.scenes_path)
+  except bench.BenchError as e:
+    p.error(str(e))
   result = check_paths(args.folder, args.task, planner=args.planner, strategies=strategies,
-                       num_scenes=args.scenes)
+                       num_scenes=args.scenes, scenes=scenes)
   for s, r in result.items():
     print(f"{args.task} {args.planner} {s}: {r['passed']}/{r['checked']} solved paths pass "
           f"the MuJoCo-C check (largest residual {r['max_residual']:.2e})")

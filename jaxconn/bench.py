@@ -1020,15 +1020,19 @@ def add_query_args(p: argparse.ArgumentParser, *, task_default: str,
   return p
 
 
-def add_record_args(p: argparse.ArgumentParser, *, strategy: bool = True) -> argparse.ArgumentParser:
+def add_record_args(p: argparse.ArgumentParser, *, strategy: bool = True,
+                    scenes_path: bool = False) -> argparse.ArgumentParser:
   """The arguments of the scripts that read a task's records (bench/check_pairs.py,
-  check_paths.py, scene_table.py): FOLDER TASK [--planner] [--strategy]."""
+  check_paths.py, scene_table.py): FOLDER TASK [--planner] [--strategy] [--scenes-path]."""
   p.add_argument("folder", help="the benchmark's --out folder")
   p.add_argument("task")
   p.add_argument("--planner", default="cbirrt")
   if strategy:
     p.add_argument("--strategy", default=",".join(STRATEGIES),
                    help="comma list (default: all three)")
+  if scenes_path:
+    p.add_argument("--scenes-path", default=None,
+                   help="the benchmark's --scenes-path (default: jaxconn.scenes' packaged files)")
   return p
 
 

@@ -73,3 +73,16 @@ def test_wrong_folders_and_scenes_name_the_fix(tmp_path):
   path.write_text("{broken")
   with pytest.raises(SystemExit, match="unreadable record"):
     cp.check_paths(tmp_path, TASK, strategies=("feature",))
+
+
+def test_scenes_path_option(tmp_path, capsys):
+  _copy(tmp_path)
+  packaged = ROOT / "jaxconn" / "data_files" / "scenes" / f"{TASK}.npz"
+  own = tmp_path / "my_scenes" / f"{TASK}.npz"
+  own.parent.mkdir()
+  shutil.copy(packaged, own)
+  assert cp.main([str(tmp_path), TASK, "--strategy", "feature", "--scenes-path", str(own.parent)]) == 0
+  assert "dual_fixed cbirrt feature: 2/2 solved paths pass" in capsys.readouterr().out
+  with pytest.raises(SystemExit):
+    cp.main([str(tmp_path), TASK, "--scenes-path", str(tmp_path / "nowhere")])
+  assert "nowhere" in capsys.readouterr().err
