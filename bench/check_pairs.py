@@ -84,10 +84,7 @@ def main(argv: Sequence[str] | None = None) -> int:
                  help="the feature model (run dir or bundle); default: the record's")
   args = p.parse_args(argv)
   strategies = bench.record_strategies(p, args.strategy)
-  try:
-    scenes = bench.load_scenes(args.task, args.scenes_path)
-  except bench.BenchError as e:
-    p.error(str(e))
+  scenes = bench.record_scenes(p, args.task, args.scenes_path)
   result = check_pairs(args.folder, args.task, planner=args.planner, strategies=strategies,
                        checkpoint=args.checkpoint, scenes=scenes)
   for s, r in result.items():

@@ -80,10 +80,7 @@ def main(argv: Sequence[str] | None = None) -> int:
   p.add_argument("--scenes", type=int, default=None, help="only scenes below this index")
   args = p.parse_args(argv)
   strategies = bench.record_strategies(p, args.strategy)
-  try:
-    scenes = bench.load_scenes(args.task, args.scenes_path)
-  except bench.BenchError as e:
-    p.error(str(e))
+  scenes = bench.record_scenes(p, args.task, args.scenes_path)
   result = check_paths(args.folder, args.task, planner=args.planner, strategies=strategies,
                        num_scenes=args.scenes, scenes=scenes)
   for s, r in result.items():

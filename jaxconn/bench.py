@@ -1045,6 +1045,15 @@ def record_strategies(p: argparse.ArgumentParser, text: str) -> list[str]:
   return strategies
 
 
+def record_scenes(p: argparse.ArgumentParser, task_name: str, path: str | None):
+  """The task's scenes (--scenes-path, default the packaged file); a missing or stale file is a
+  usage error naming it and the fix."""
+  try:
+    return load_scenes(task_name, path)
+  except BenchError as e:
+    p.error(str(e))
+
+
 def main(argv: Sequence[str] | None = None) -> int:
   p = argparse.ArgumentParser(prog="python -m jaxconn.bench", description=__doc__.split("\n\n")[0],
                               formatter_class=argparse.RawDescriptionHelpFormatter)

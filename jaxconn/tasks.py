@@ -1034,9 +1034,9 @@ def _build_spec(d: TaskDef):
   obj = hand_body.add_body(name="object_body", pos=list(t_pos + t_mat @ xp), quat=list(mat_to_quat(t_mat @ xm)))
   obj.add_site(name="object", size=[0.01, 0, 0], group=4, rgba=[0, 0, 1, 1])
   obj_caps, obj_boxes = [], []
-  taken = {x.name for x in spec.geoms}
+  taken = {x.name for x in spec.geoms} | {b.name for b in d.mount + d.scene}  # boxes come later
   for g in geoms:
-    if g.name in taken or g.name.startswith("obstacle") or g.name in {b.name for b in d.mount + d.scene}:
+    if g.name in taken or g.name.startswith("obstacle"):
       raise ValueError(f"task {d.name!r}: object geom {g.name!r} has the name of another geom "
                        "(the robot's, a box's or an obstacle's); rename it")
     kw = dict(name=g.name, rgba=rgba, contype=0, conaffinity=0, group=panda.COLLISION_GROUP)
