@@ -39,7 +39,6 @@ import subprocess
 import sys
 import tempfile
 import time
-from importlib import metadata
 
 import jax
 import jax.numpy as jnp
@@ -83,12 +82,7 @@ QUICK = {
 # ----------------------------------------------------------------------------------------
 # Environment and ceilings.
 def _versions() -> dict:
-  out = {}
-  for name in ("jax", "jaxlib", "mujoco", "mujoco-mjx", "numpy", "flax"):
-    try:
-      out[name] = metadata.version(name)
-    except metadata.PackageNotFoundError:
-      out[name] = None
+  out = data_lib.versions(("jax", "jaxlib", "mujoco", "mujoco-mjx", "numpy", "flax"))
   out["mujoco_runtime"] = mujoco.__version__
   return out
 

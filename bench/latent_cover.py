@@ -28,6 +28,7 @@ if str(ROOT) not in sys.path:
   sys.path.insert(0, str(ROOT))
 # pylint: disable=wrong-import-position
 from jaxconn import _io, bench  # noqa: E402
+from jaxconn import data as data_lib  # noqa: E402
 
 
 def prior_tail(radius, dim: int, scale: float = 1.0) -> np.ndarray:
@@ -68,7 +69,7 @@ def latent_cover(folder, task_name: str, run, strategies: Sequence[str] = bench.
          "strategies": {}}
   data = sorted((run / "data").glob(f"{task_name}-*.npz"))
   if data:
-    q = np.load(data[0])["q"]
+    q = data_lib.load_dataset(data[0])["q"]  # clear error on a corrupt file
     sub = q[np.random.default_rng(0).permutation(len(q))[:5000]]
     r = np.linalg.norm(lm.encode(sub), axis=-1)
     out["dataset_radius"] = {"median": float(np.median(r)), "p99": float(np.quantile(r, 0.99)),

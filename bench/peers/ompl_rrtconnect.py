@@ -72,6 +72,7 @@ if str(ROOT) not in sys.path:
   sys.path.insert(0, str(ROOT))
 # pylint: disable=wrong-import-position
 from jaxconn import bench  # noqa: E402
+from jaxconn import data as data_lib  # noqa: E402
 from jaxconn import constraints as _cons  # noqa: E402
 
 PLANNER = "ompl"
@@ -665,11 +666,7 @@ def run_task(task_name: str, *, strategies: Sequence[str] = bench.STRATEGIES,
 
 
 def _ompl_versions() -> dict[str, str]:
-  from importlib import metadata
-  try:
-    return {"ompl": metadata.version("ompl")}
-  except metadata.PackageNotFoundError:
-    return {"ompl": "unknown"}
+  return {"ompl": data_lib.versions(("ompl",))["ompl"] or "unknown"}
 
 
 # ------------------------------------------------------------------- CLI ---
