@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The GPU benchmark suite in one call (device machine: Python 3.12, CUDA jax, no network).
 #
-#   bash bench/gpu_suite.sh [STAGES]   STAGES: comma list of kin,train,query,dual_data,ik,kin_all,paper,models,plan,latent,lanes,allpairs
+#   bash bench/gpu_suite.sh [STAGES]   STAGES: comma list of kin,train,query,dual_data,ik,kin_all,paper,models,plan,latent,lanes,compile,allpairs
 #
 # Installs the wheels carried in .whl/ (mujoco, mujoco-mjx, umap-learn, ...; see README),
 # runs the benchmarks, and packs results/*gpu*, the logs and the models into one archive,
@@ -121,6 +121,10 @@ fi
 # lanes: one query alone against K OR-parallel searches (bench/lanes.py; Joint-Space needs no model)
 [[ ",$STAGES," == *",lanes,"* ]] && run lanes "${LANES_S:-480}" \
   python3 bench/lanes.py --out results/gpu_lanes --checkpoint "/tmp/runs/{task}" ${LANES_ARGS:-}
+# compile: the planner programs' compile time and HLO size, XLA defaults against no autotuning
+# (bench/compile.py; both variants compile side by side, the timed searches one at a time)
+[[ ",$STAGES," == *",compile,"* ]] && run compile "${COMPILE_S:-420}" \
+  python3 bench/compile.py --task dual_fixed --parallel 2 --out results/gpu_compile ${COMPILE_ARGS:-}
 # allpairs: every start x goal pair of 100 dual_fixed scenes (models from the models stage)
 [[ ",$STAGES," == *",allpairs,"* ]] && run allpairs "${ALLPAIRS_S:-540}" \
   python3 -m jaxconn.allpairs --task dual_fixed --scenes 100 --time-limit 10 --max-candidates 8 \

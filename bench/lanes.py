@@ -25,7 +25,6 @@ from __future__ import annotations
 
 import argparse
 import concurrent.futures
-import json
 import pathlib
 import sys
 import time
@@ -34,10 +33,9 @@ import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 # pylint: disable=g-import-not-at-top,wrong-import-position
-from train import ROOT  # also puts the repo root on sys.path
+from train import ROOT, write_results  # also puts the repo root on sys.path
 
 from jaxconn import bench
-from jaxconn._io import atomic_write
 # pylint: enable=g-import-not-at-top,wrong-import-position
 
 
@@ -150,10 +148,8 @@ def main(argv=None) -> int:
   env = bench.environment()
   command = "python bench/lanes.py " + " ".join(sys.argv[1:] if argv is None else argv)
   summary.update(environment=env, command=command, compile_s=compile_s[0])
-  out.mkdir(parents=True, exist_ok=True)
   text = markdown(summary, env, command, compile_s[0])
-  atomic_write(out / "lanes.json", lambda f: f.write(json.dumps(summary, indent=2) + "\n"))
-  atomic_write(out / "lanes.md", lambda f: f.write(text))
+  write_results("lanes", summary, text, out=out)
   print(text)
   return 0
 

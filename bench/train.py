@@ -67,10 +67,11 @@ def load_note(env: dict) -> str:
   return "other jobs shared the cores" if env["load_avg_1m"] > 1.0 else "a quiet machine"
 
 
-def write_results(stem: str, result: dict, markdown: str) -> list[pathlib.Path]:
-  """Atomically writes results/<stem>.json and .md; returns their paths."""
-  out = ROOT / "results"
-  out.mkdir(exist_ok=True)
+def write_results(stem: str, result: dict, markdown: str,
+                  out: str | os.PathLike | None = None) -> list[pathlib.Path]:
+  """Atomically writes <out>/<stem>.json and .md (default out: results/); returns their paths."""
+  out = ROOT / "results" if out is None else pathlib.Path(out)
+  out.mkdir(parents=True, exist_ok=True)
   paths = []
   for suffix, text in ((".json", json.dumps(result, indent=2) + "\n"),
                        (".md", markdown)):

@@ -1,0 +1,285 @@
+"""Compilation time of the planner's programs, and what XLA flags trade for it.
+
+    python bench/compile.py [--task dual_fixed] [--batch 1] [--variants cpu|gpu|NAME=FLAGS;...] \
+        [--iters 300] [--parallel 1] [--out results]
+
+Before a query's clock starts, ``cbirrt.plan`` compiles its programs (initialisation,
+the search loop, shortcutting, densification): about 3.5 minutes on the 2-core CPU and
+5 minutes on an H200 (``results/gpu_h200``: 312 s of set-up before a single query),
+which is most of a short benchmark run. For each variant (a set of ``XLA_FLAGS``) this
+runs one child process, with the persistent compilation cache off, that
+
+1. prepares the first ``--batch`` Joint-Space queries of the task's packaged scenes (as
+   ``python -m jaxconn.bench`` does) and calls ``cbirrt.plan`` with no iterations: the
+   set-up wall time, and each program's XLA backend compile time
+   (``jax.monitoring``'s ``backend_compile_duration`` events; programs compile on
+   threads side by side, so their sum exceeds the wall time);
+2. plans the same queries with ``--iters`` iterations per problem (searches run one at a
+   time across children, under a file lock, when ``--parallel`` > 1): milliseconds per
+   tick, what a flag costs at run time, and whether the search took the same steps as
+   the default's (a flag may change float rounding, so the same search is not promised).
+
+Default variants: on a CPU the XLA defaults against ``--xla_backend_optimization_level=0``
+(what ``tests/conftest.py`` sets); on a GPU the defaults against
+``--xla_gpu_autotune_level=0`` (no autotuning of matrix products and fusions). The limit:
+compilation is host CPU work, one thread per program; a tick is a chain of small
+dependent kernels, latency-bound on a GPU. Writes ``<out>/compile_<platform>.json`` and
+``.md`` (atomically) with device, versions and the command.
+"""
+
+from __future__ import annotations
+
+import argparse
+import collections
+import contextlib
+import fcntl
+import json
+import os
+import pathlib
+import subprocess
+import sys
+import tempfile
+import time
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+BACKEND_COMPILE = "/jax/core/compile/backend_compile_duration"
+VARIANTS = {
+    "cpu": {"default": "", "O0": "--xla_backend_optimization_level=0"},
+    "gpu": {"default": "", "autotune0": "--xla_gpu_autotune_level=0"},
+}
+
+
+def parse_variants(text: str) -> dict[str, str]:
+  """'cpu' | 'gpu' | 'NAME=FLAGS;NAME=FLAGS' -> {name: XLA_FLAGS}."""
+  if text in VARIANTS:
+    return dict(VARIANTS[text])
+  out = {}
+  for part in filter(None, (p.strip() for p in text.split(";"))):
+    name, sep, flags = part.partition("=")
+    if not sep or not name.strip():
+      raise ValueError(f"--variants: {part!r} is not NAME=FLAGS (or use 'cpu' / 'gpu')")
+    out[name.strip()] = flags.strip()
+  if not out:
+    raise ValueError("--variants: no variant given")
+  return out
+
+
+def summarize_events(events: list[tuple[str, float]]) -> dict[str, dict]:
+  """[(program, seconds)] -> {program: {"s": total, "count": n}}, largest first."""
+  acc = collections.defaultdict(lambda: [0.0, 0])
+  for name, sec in events:
+    acc[name][0] += sec
+    acc[name][1] += 1
+  return {k: {"s": v[0], "count": v[1]}
+          for k, v in sorted(acc.items(), key=lambda kv: -kv[1][0])}
+
+
+PROGRAMS = ("_advance", "_shortcut", "_densify", "_init_batch", "_extract")
+
+
+def hlo_stats(dump_dir) -> dict[str, dict]:
+  """XLA's text dumps (``--xla_dump_to``) -> {"jit(name)": {"before": instructions before
+  optimisation, "after": after, "fusions": fusion calls, "whiles": while loops}}: the size of
+  what the backend compiles (on a CPU each fusion is one LLVM function)."""
+  out = {}
+  for f in sorted(pathlib.Path(dump_dir).glob("module_*.jit_*")):
+    if not f.name.endswith("optimizations.txt"):
+      continue
+    stem = f.name.split(".", 2)[1]  # jit__advance
+    name = f"jit({stem[len('jit_'):]})"
+    text = f.read_text()
+    row = out.setdefault(name, {})
+    if f.name.endswith(".before_optimizations.txt"):
+      row["before"] = text.count(" = ")
+    elif f.name.endswith("_after_optimizations.txt"):
+      row.update(after=text.count(" = "), fusions=text.count(" fusion("),
+                 whiles=text.count(" while("))
+  return out
+
+
+def _child(args) -> dict:
+  """One variant, in this process (its XLA_FLAGS already set by the parent)."""
+  import jax
+  import numpy as np
+  jax.config.update("jax_enable_compilation_cache", False)
+  sys.path.insert(0, str(ROOT))
+  from jaxconn import bench
+  from jaxconn.planning import cbirrt
+
+  events = []
+
+  def listen(event, seconds, **kw):
+    if event == BACKEND_COMPILE:
+      events.append((str(kw.get("fun_name", "?")), float(seconds)))
+
+  jax.monitoring.register_event_duration_secs_listener(listen)
+  out = {}
+
+  def probe(fns, cfg, starts, goals, params, lower, upper, keys, **kw):
+    t0 = time.perf_counter()
+    cbirrt.plan(fns, cfg, starts, goals, params, lower, upper, keys, time_limit=1.0,
+                max_iters=0)
+    out.update(setup_s=time.perf_counter() - t0, programs=summarize_events(events))
+    lock = contextlib.nullcontext() if args.lock is None else _locked(args.lock)
+    with lock:
+      res = cbirrt.plan(fns, cfg, starts, goals, params, lower, upper, keys,
+                        time_limit=args.time_limit, max_iters=args.iters)
+    ticks = int(np.max(res.steps))
+    out.update(search_s=float(res.elapsed_s), ticks=ticks,
+               ms_per_tick=1e3 * float(res.elapsed_s) / max(ticks, 1),
+               steps=[int(s) for s in res.steps], iterations=[int(i) for i in res.iterations],
+               status=[int(s) for s in res.status])
+    return res
+
+  with tempfile.TemporaryDirectory() as tmp:
+    bench.run_task(args.task, strategies=("joint",), num_scenes=args.batch,
+                   time_limit=args.time_limit, out=tmp, batch_queries=args.batch,
+                   plan_fn=probe, progress=False, check=0, log=lambda *a, **k: None)
+  out["compile_s_sum"] = sum(p["s"] for p in out["programs"].values())
+  if args.dump:
+    out["hlo"] = hlo_stats(args.dump)
+  dev = jax.devices()[0]
+  out["device"] = f"{dev.platform}: {dev.device_kind}"
+  return out
+
+
+@contextlib.contextmanager
+def _locked(path):
+  with open(path, "a") as f:
+    fcntl.flock(f, fcntl.LOCK_EX)
+    try:
+      yield
+    finally:
+      fcntl.flock(f, fcntl.LOCK_UN)
+
+
+def _spawn(args, name: str, flags: str, lock: str | None, dump: str | None) -> subprocess.Popen:
+  env = dict(os.environ)
+  dump_flags = (f"--xla_dump_to={dump} --xla_dump_hlo_module_re={'|'.join(PROGRAMS)}"
+                if dump else "")
+  env["XLA_FLAGS"] = " ".join(filter(None, [os.environ.get("XLA_FLAGS", ""), flags, dump_flags]))
+  env.pop("JAX_COMPILATION_CACHE_DIR", None)
+  env["XLA_PYTHON_CLIENT_PREALLOCATE"] = "false"  # children share one GPU
+  cmd = [sys.executable, __file__, "--child", "--task", args.task, "--batch", str(args.batch),
+         "--iters", str(args.iters), "--time-limit", str(args.time_limit)]
+  if lock:
+    cmd += ["--lock", lock]
+  if dump:
+    cmd += ["--dump", dump]
+  print(f"[compile] {name}: XLA_FLAGS={env['XLA_FLAGS']!r}", flush=True)
+  return subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, text=True)
+
+
+def _collect(name: str, proc: subprocess.Popen) -> dict:
+  text, _ = proc.communicate()
+  lines = [ln for ln in text.splitlines() if ln.startswith("RESULT ")]
+  if proc.returncode != 0 or not lines:
+    raise SystemExit(f"compile: variant {name!r} failed (exit {proc.returncode}); "
+                     "its error is above")
+  return json.loads(lines[-1][len("RESULT "):])
+
+
+def markdown(result: dict) -> str:
+  env, rows = result["environment"], result["variants"]
+  base = rows.get("default")
+  lines = [f"# Planner compilation: {result['task']}, batch {result['batch']}", "",
+           f"`{result['command']}`", "",
+           f"Device {rows[next(iter(rows))]['device']}, jax {env['jax']}, commit "
+           f"{env['git_commit']}; persistent compilation cache off; "
+           f"{'children in parallel, searches one at a time' if result['parallel'] > 1 else 'one variant at a time'}. "
+           "Set-up: wall time of `cbirrt.plan` with no iterations (transfers, initialisation, "
+           "every program compiled). Compile sum: XLA backend compile time over programs "
+           "(they compile side by side). Same search: the timed search took the same steps "
+           "and status as the default variant's.", "",
+           "| variant | XLA_FLAGS | set-up s | compile sum s | largest program | ms / tick | "
+           "ticks | set-up vs default | tick vs default | same search |",
+           "|---|---|---|---|---|---|---|---|---|---|"]
+  for name, r in rows.items():
+    top = next(iter(r["programs"].items()), ("-", {"s": 0.0}))
+    same = "-" if base is None or name == "default" else (
+        "yes" if (r["steps"], r["status"]) == (base["steps"], base["status"]) else "no")
+    rel = lambda k: "-" if base is None or name == "default" else f"{r[k] / base[k]:.2f}x"
+    lines.append(f"| {name} | `{r['flags'] or '(none)'}` | {r['setup_s']:.1f} | "
+                 f"{r['compile_s_sum']:.1f} | {top[0]} {top[1]['s']:.1f} s | "
+                 f"{r['ms_per_tick']:.2f} | {r['ticks']} | {rel('setup_s')} | "
+                 f"{rel('ms_per_tick')} | {same} |")
+  hlo = [(name, r["hlo"]) for name, r in rows.items() if r.get("hlo")]
+  if hlo:
+    lines += ["", "Program size (XLA text dumps): HLO instructions before / after "
+              "optimisation, fusions (on a CPU one LLVM function each) and while loops, "
+              "beside each program's backend compile time.", "",
+              "| variant | program | compile s | HLO before | HLO after | fusions | whiles |",
+              "|---|---|---|---|---|---|---|"]
+    for name, stats in hlo:
+      for prog, st in sorted(stats.items(), key=lambda kv: -kv[1].get("after", 0)):
+        sec = rows[name]["programs"].get(prog, {}).get("s")
+        lines.append(f"| {name} | {prog} | {'-' if sec is None else f'{sec:.1f}'} | "
+                     f"{st.get('before', '-')} | {st.get('after', '-')} | "
+                     f"{st.get('fusions', '-')} | {st.get('whiles', '-')} |")
+  return "\n".join(lines) + "\n"
+
+
+def main(argv=None) -> int:
+  p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+  p.add_argument("--task", default="dual_fixed")
+  p.add_argument("--batch", type=int, default=1, help="queries planned in one call")
+  p.add_argument("--variants", default=None,
+                 help="'cpu', 'gpu' or 'NAME=FLAGS;...' (default: the device's platform)")
+  p.add_argument("--iters", type=int, default=300, help="iterations per problem, timed search")
+  p.add_argument("--time-limit", type=float, default=60.0, help="timed search's limit (s)")
+  p.add_argument("--parallel", type=int, default=1, help="children compiling at once")
+  p.add_argument("--out", default=str(ROOT / "results"))
+  p.add_argument("--child", action="store_true", help=argparse.SUPPRESS)
+  p.add_argument("--lock", default=None, help=argparse.SUPPRESS)
+  p.add_argument("--dump", default=None, help=argparse.SUPPRESS)
+  p.add_argument("--no-hlo", action="store_true",
+                 help="skip the HLO size statistics (an XLA text dump of the planner's programs)")
+  args = p.parse_args(argv)
+  if args.batch < 1 or args.iters < 1 or args.parallel < 1:
+    p.error("--batch, --iters and --parallel must be >= 1")
+  if args.child:
+    print("RESULT " + json.dumps(_child(args)), flush=True)
+    return 0
+  spec = args.variants
+  if spec is None:  # the platform, without initialising a backend in this process
+    spec = "gpu" if _has_gpu() else "cpu"
+  try:
+    variants = parse_variants(spec)
+  except ValueError as e:
+    p.error(str(e))
+  rows = {}
+  with tempfile.TemporaryDirectory() as tmp:
+    lock = str(pathlib.Path(tmp) / "search.lock") if args.parallel > 1 else None
+    names = list(variants)
+    for k in range(0, len(names), args.parallel):
+      group = names[k:k + args.parallel]
+      procs = {n: _spawn(args, n, variants[n], lock,
+                         None if args.no_hlo else str(pathlib.Path(tmp) / f"dump_{k + i}"))
+               for i, n in enumerate(group)}
+      for n, proc in procs.items():
+        rows[n] = {"flags": variants[n], **_collect(n, proc)}
+        print(f"[compile] {n}: set-up {rows[n]['setup_s']:.1f} s, "
+              f"{rows[n]['ms_per_tick']:.2f} ms / tick", flush=True)
+  sys.path[:0] = [str(ROOT), str(ROOT / "bench")]
+  from jaxconn import bench
+  from train import write_results
+  env = bench.environment()
+  command = "python bench/compile.py " + " ".join(sys.argv[1:] if argv is None else argv)
+  result = {"task": args.task, "batch": args.batch, "iters": args.iters,
+            "parallel": args.parallel, "variants": rows, "environment": env,
+            "command": command}
+  plat = rows[next(iter(rows))]["device"].split(":")[0]
+  text = markdown(result)
+  write_results(f"compile_{plat}", result, text, out=args.out)
+  print(text)
+  return 0
+
+
+def _has_gpu() -> bool:
+  import shutil
+  return shutil.which("nvidia-smi") is not None and subprocess.run(
+      ["nvidia-smi", "-L"], capture_output=True, check=False).returncode == 0
+
+
+if __name__ == "__main__":
+  sys.exit(main())

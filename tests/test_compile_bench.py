@@ -1,0 +1,58 @@
+"""bench/compile.py's parsing and summaries on hand-written inputs."""
+import pathlib
+import sys
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "bench"))
+
+import compile as compile_bench  # noqa: E402
+
+
+def test_variants():
+  assert compile_bench.parse_variants("cpu") == {
+      "default": "", "O0": "--xla_backend_optimization_level=0"}
+  assert compile_bench.parse_variants("gpu")["autotune0"] == "--xla_gpu_autotune_level=0"
+  assert compile_bench.parse_variants("a=; b = --x=1 --y=2") == {"a": "", "b": "--x=1 --y=2"}
+  for bad in ("nonsense", "=--x", ";"):
+    with pytest.raises(ValueError, match="--variants"):
+      compile_bench.parse_variants(bad)
+
+
+def test_events_summed_per_program_largest_first():
+  s = compile_bench.summarize_events([("jit(a)", 1.0), ("jit(b)", 5.0), ("jit(a)", 2.5)])
+  assert list(s) == ["jit(b)", "jit(a)"]
+  assert s["jit(a)"] == {"s": 3.5, "count": 2} and s["jit(b)"] == {"s": 5.0, "count": 1}
+
+
+def test_hlo_stats_counts_a_dump(tmp_path):
+  before = "HloModule m\nENTRY e {\n  a = f32[] parameter(0)\n  b = f32[] sine(a)\n}\n"
+  after = ("HloModule m\nf1 {\n  p = f32[] parameter(0)\n}\nENTRY e {\n  a = f32[] parameter(0)\n"
+           "  b = f32[] fusion(a), kind=kLoop, calls=f1\n  c = f32[] fusion(b), calls=f1\n"
+           "  w = (s32[]) while(t), condition=c, body=b\n}\n")
+  (tmp_path / "module_0007.jit__advance.before_optimizations.txt").write_text(before)
+  (tmp_path / "module_0007.jit__advance.cpu_after_optimizations.txt").write_text(after)
+  (tmp_path / "module_0007.jit__advance.cpu_after_optimizations-buffer-assignment.txt"
+   ).write_text("ignored = fusion(")
+  (tmp_path / "module_0007.jit__advance.debug_options").write_text("x")
+  stats = compile_bench.hlo_stats(tmp_path)
+  assert stats == {"jit(_advance)": {"before": 2, "after": 5, "fusions": 2, "whiles": 1}}
+
+
+def test_markdown_rows_and_ratios():
+  row = lambda setup, tick, steps, flags: {
+      "flags": flags, "device": "cpu: cpu", "setup_s": setup, "compile_s_sum": setup * 1.5,
+      "programs": {"jit(_advance)": {"s": setup / 2, "count": 1}}, "ms_per_tick": tick,
+      "ticks": 100, "steps": steps, "status": [1]}
+  result = {"task": "dual_fixed", "batch": 1, "parallel": 1, "command": "python bench/compile.py",
+            "environment": {"jax": "0", "git_commit": "abc"},
+            "variants": {"default": row(200.0, 2.0, [100], ""),
+                         "O0": row(100.0, 8.0, [99], "--xla_backend_optimization_level=0")}}
+  result["variants"]["O0"]["hlo"] = {"jit(_advance)": {"before": 10, "after": 20, "fusions": 3,
+                                                      "whiles": 1}}
+  text = compile_bench.markdown(result)
+  assert "| default | `(none)` | 200.0 | 300.0 | jit(_advance) 100.0 s | 2.00 | 100 | - | - | - |" in text
+  assert ("| O0 | `--xla_backend_optimization_level=0` | 100.0 | 150.0 | jit(_advance) 50.0 s | "
+          "8.00 | 100 | 0.50x | 4.00x | no |") in text
+  assert "| O0 | jit(_advance) | 50.0 | 10 | 20 | 3 | 1 |" in text
