@@ -120,6 +120,9 @@ def _child(args) -> dict:
     cbirrt.plan(fns, cfg, starts, goals, params, lower, upper, keys, time_limit=1.0,
                 max_iters=0)
     out.update(setup_s=time.perf_counter() - t0, programs=summarize_events(events))
+    if args.dump:  # the untimed size pass: no search
+      return cbirrt.plan(fns, cfg, starts, goals, params, lower, upper, keys, time_limit=1.0,
+                         max_iters=0)
     lock = contextlib.nullcontext() if args.lock is None else _locked(args.lock)
     with lock:
       res = cbirrt.plan(fns, cfg, starts, goals, params, lower, upper, keys,
@@ -203,19 +206,20 @@ def markdown(result: dict) -> str:
                  f"{r['compile_s_sum']:.1f} | {top[0]} {top[1]['s']:.1f} s | "
                  f"{r['ms_per_tick']:.2f} | {r['ticks']} | {rel('setup_s')} | "
                  f"{rel('ms_per_tick')} | {same} |")
-  hlo = [(name, r["hlo"]) for name, r in rows.items() if r.get("hlo")]
+  hlo = result.get("hlo")
   if hlo:
-    lines += ["", "Program size (XLA text dumps): HLO instructions before / after "
-              "optimisation, fusions (on a CPU one LLVM function each) and while loops, "
-              "beside each program's backend compile time.", "",
-              "| variant | program | compile s | HLO before | HLO after | fusions | whiles |",
-              "|---|---|---|---|---|---|---|"]
-    for name, stats in hlo:
-      for prog, st in sorted(stats.items(), key=lambda kv: -kv[1].get("after", 0)):
-        sec = rows[name]["programs"].get(prog, {}).get("s")
-        lines.append(f"| {name} | {prog} | {'-' if sec is None else f'{sec:.1f}'} | "
-                     f"{st.get('before', '-')} | {st.get('after', '-')} | "
-                     f"{st.get('fusions', '-')} | {st.get('whiles', '-')} |")
+    name, timed = hlo["variant"], rows[hlo["variant"]]["programs"]
+    lines += ["", f"Program size ({name} flags; a separate untimed compilation with XLA's "
+              "text dump on): HLO instructions before / after optimisation, fusions (on a "
+              "CPU one LLVM function each) and while loops, beside each program's backend "
+              f"compile time in the timed {name} run.", "",
+              "| program | compile s | HLO before | HLO after | fusions | whiles |",
+              "|---|---|---|---|---|---|"]
+    for prog, st in sorted(hlo["programs"].items(), key=lambda kv: -kv[1].get("after", 0)):
+      sec = timed.get(prog, {}).get("s")
+      lines.append(f"| {prog} | {'-' if sec is None else f'{sec:.1f}'} | "
+                   f"{st.get('before', '-')} | {st.get('after', '-')} | "
+                   f"{st.get('fusions', '-')} | {st.get('whiles', '-')} |")
   return "\n".join(lines) + "\n"
 
 
@@ -247,26 +251,34 @@ def main(argv=None) -> int:
     variants = parse_variants(spec)
   except ValueError as e:
     p.error(str(e))
-  rows = {}
+  # The timed variants, then (unless --no-hlo) one untimed pass with XLA's text dump on
+  # (writing it slows compilation by about a fifth), for the first variant's program sizes.
+  first = next(iter(variants))
+  jobs = [(n, f, False) for n, f in variants.items()]
+  if not args.no_hlo:
+    jobs.append((f"{first} (HLO dump)", variants[first], True))
+  rows, hlo = {}, None
   with tempfile.TemporaryDirectory() as tmp:
     lock = str(pathlib.Path(tmp) / "search.lock") if args.parallel > 1 else None
-    names = list(variants)
-    for k in range(0, len(names), args.parallel):
-      group = names[k:k + args.parallel]
-      procs = {n: _spawn(args, n, variants[n], lock,
-                         None if args.no_hlo else str(pathlib.Path(tmp) / f"dump_{k + i}"))
-               for i, n in enumerate(group)}
-      for n, proc in procs.items():
-        rows[n] = {"flags": variants[n], **_collect(n, proc)}
-        print(f"[compile] {n}: set-up {rows[n]['setup_s']:.1f} s, "
-              f"{rows[n]['ms_per_tick']:.2f} ms / tick", flush=True)
+    for k in range(0, len(jobs), args.parallel):
+      procs = [(n, f, dump, _spawn(args, n, f, lock, str(pathlib.Path(tmp) / f"dump_{k + i}")
+                                   if dump else None))
+               for i, (n, f, dump) in enumerate(jobs[k:k + args.parallel])]
+      for n, f, dump, proc in procs:
+        r = _collect(n, proc)
+        if dump:
+          hlo = {"variant": first, "flags": f, "programs": r["hlo"]}
+          continue
+        rows[n] = {"flags": f, **r}
+        print(f"[compile] {n}: set-up {r['setup_s']:.1f} s, {r['ms_per_tick']:.2f} ms / tick",
+              flush=True)
   sys.path[:0] = [str(ROOT), str(ROOT / "bench")]
   from jaxconn import bench
   from train import write_results
   env = bench.environment()
   command = "python bench/compile.py " + " ".join(sys.argv[1:] if argv is None else argv)
   result = {"task": args.task, "batch": args.batch, "iters": args.iters,
-            "parallel": args.parallel, "variants": rows, "environment": env,
+            "parallel": args.parallel, "variants": rows, "hlo": hlo, "environment": env,
             "command": command}
   plat = rows[next(iter(rows))]["device"].split(":")[0]
   text = markdown(result)

@@ -49,10 +49,10 @@ def test_markdown_rows_and_ratios():
             "environment": {"jax": "0", "git_commit": "abc"},
             "variants": {"default": row(200.0, 2.0, [100], ""),
                          "O0": row(100.0, 8.0, [99], "--xla_backend_optimization_level=0")}}
-  result["variants"]["O0"]["hlo"] = {"jit(_advance)": {"before": 10, "after": 20, "fusions": 3,
-                                                      "whiles": 1}}
+  result["hlo"] = {"variant": "default", "flags": "", "programs": {
+      "jit(_advance)": {"before": 10, "after": 20, "fusions": 3, "whiles": 1}}}
   text = compile_bench.markdown(result)
   assert "| default | `(none)` | 200.0 | 300.0 | jit(_advance) 100.0 s | 2.00 | 100 | - | - | - |" in text
   assert ("| O0 | `--xla_backend_optimization_level=0` | 100.0 | 150.0 | jit(_advance) 50.0 s | "
           "8.00 | 100 | 0.50x | 4.00x | no |") in text
-  assert "| O0 | jit(_advance) | 50.0 | 10 | 20 | 3 | 1 |" in text
+  assert "| jit(_advance) | 100.0 | 10 | 20 | 3 | 1 |" in text  # the timed default's 100 s
