@@ -36,6 +36,7 @@ import fcntl
 import json
 import os
 import pathlib
+import re
 import subprocess
 import sys
 import tempfile
@@ -91,10 +92,37 @@ def hlo_stats(dump_dir) -> dict[str, dict]:
     row = out.setdefault(name, {})
     if f.name.endswith(".before_optimizations.txt"):
       row["before"] = text.count(" = ")
+      row["sources"] = hlo_sources(text)
     elif f.name.endswith("_after_optimizations.txt"):
       row.update(after=text.count(" = "), fusions=text.count(" fusion("),
                  whiles=text.count(" while("))
   return out
+
+
+def _section(text: str, name: str) -> list[str]:
+  """The lines of a table (FileNames, FunctionNames, ...) at the end of an HLO text dump."""
+  parts = text.split(f"\n{name}\n", 1)
+  return parts[1].split("\n\n", 1)[0].splitlines() if len(parts) == 2 else []
+
+
+def hlo_sources(text: str, top: int = 12) -> list[tuple[str, int]]:
+  """An HLO text dump before optimisation -> [("file:function", instructions)], most first:
+  each instruction counted once, at the innermost Python frame that emitted it (its
+  ``stack_frame_id``), so the list says which source functions the program's size comes from."""
+  files = {int(ln.split()[0]): ln.split(None, 1)[1].strip('"') for ln in _section(text, "FileNames")}
+  funcs = {int(ln.split()[0]): ln.split(None, 1)[1].strip('"')
+           for ln in _section(text, "FunctionNames")}
+  locs = {}
+  for ln in _section(text, "FileLocations"):
+    d = dict(re.findall(r"(\w+)=(\d+)", ln))
+    name = files.get(int(d.get("file_name_id", 0)), "?")
+    short = name.split("/jaxconn/", 1)[-1] if "/jaxconn/" in name else pathlib.Path(name).name
+    locs[int(ln.split()[0])] = f"{short}:{funcs.get(int(d.get('function_name_id', 0)), '?')}"
+  frames = {int(ln.split()[0]): int(dict(re.findall(r"(\w+)=(\d+)", ln))["file_location_id"])
+            for ln in _section(text, "StackFrames")}
+  counts = collections.Counter(locs.get(frames.get(int(m), -1), "?")
+                               for m in re.findall(r"stack_frame_id=(\d+)", text))
+  return counts.most_common(top)
 
 
 def _child(args) -> dict:
@@ -220,6 +248,13 @@ def markdown(result: dict) -> str:
       lines.append(f"| {prog} | {'-' if sec is None else f'{sec:.1f}'} | "
                    f"{st.get('before', '-')} | {st.get('after', '-')} | "
                    f"{st.get('fusions', '-')} | {st.get('whiles', '-')} |")
+    big = max(hlo["programs"].items(), key=lambda kv: kv[1].get("before", 0))
+    if big[1].get("sources"):
+      lines += ["", f"Where {big[0]}'s {big[1]['before']} HLO instructions (before "
+                "optimisation) come from, by the innermost source function that emitted each:",
+                "", "| source function | instructions | share |", "|---|---|---|"]
+      lines += [f"| `{src}` | {n} | {100 * n / big[1]['before']:.0f} % |"
+                for src, n in big[1]["sources"]]
   return "\n".join(lines) + "\n"
 
 

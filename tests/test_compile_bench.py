@@ -27,7 +27,15 @@ def test_events_summed_per_program_largest_first():
 
 
 def test_hlo_stats_counts_a_dump(tmp_path):
-  before = "HloModule m\nENTRY e {\n  a = f32[] parameter(0)\n  b = f32[] sine(a)\n}\n"
+  before = ("HloModule m\n\nFileNames\n1 \"/x/jaxconn/kinematics.py\"\n2 \"/x/bench/y.py\"\n\n"
+            "FunctionNames\n1 \"_walk\"\n2 \"main\"\n\n"
+            "FileLocations\n1 {file_name_id=1 function_name_id=1 line=5 end_line=5}\n"
+            "2 {file_name_id=2 function_name_id=2 line=9 end_line=9}\n\n"
+            "StackFrames\n1 {file_location_id=2 parent_frame_id=1}\n"
+            "2 {file_location_id=1 parent_frame_id=1}\n\n"
+            "ENTRY e {\n  a = f32[] parameter(0), metadata={stack_frame_id=1}\n"
+            "  b = f32[] sine(a), metadata={stack_frame_id=2}\n"
+            "  c = f32[] cosine(a), metadata={stack_frame_id=2}\n}\n")
   after = ("HloModule m\nf1 {\n  p = f32[] parameter(0)\n}\nENTRY e {\n  a = f32[] parameter(0)\n"
            "  b = f32[] fusion(a), kind=kLoop, calls=f1\n  c = f32[] fusion(b), calls=f1\n"
            "  w = (s32[]) while(t), condition=c, body=b\n}\n")
@@ -37,7 +45,9 @@ def test_hlo_stats_counts_a_dump(tmp_path):
    ).write_text("ignored = fusion(")
   (tmp_path / "module_0007.jit__advance.debug_options").write_text("x")
   stats = compile_bench.hlo_stats(tmp_path)
-  assert stats == {"jit(_advance)": {"before": 2, "after": 5, "fusions": 2, "whiles": 1}}
+  # the innermost frame of each instruction: two from _walk (frame 2), one from main (frame 1)
+  assert stats == {"jit(_advance)": {"before": 3, "after": 5, "fusions": 2, "whiles": 1,
+                                     "sources": [("kinematics.py:_walk", 2), ("y.py:main", 1)]}}
 
 
 def test_markdown_rows_and_ratios():
@@ -50,9 +60,11 @@ def test_markdown_rows_and_ratios():
             "variants": {"default": row(200.0, 2.0, [100], ""),
                          "O0": row(100.0, 8.0, [99], "--xla_backend_optimization_level=0")}}
   result["hlo"] = {"variant": "default", "flags": "", "programs": {
-      "jit(_advance)": {"before": 10, "after": 20, "fusions": 3, "whiles": 1}}}
+      "jit(_advance)": {"before": 10, "after": 20, "fusions": 3, "whiles": 1,
+                        "sources": [["kinematics.py:_walk", 5]]}}}
   text = compile_bench.markdown(result)
   assert "| default | `(none)` | 200.0 | 300.0 | jit(_advance) 100.0 s | 2.00 | 100 | - | - | - |" in text
   assert ("| O0 | `--xla_backend_optimization_level=0` | 100.0 | 150.0 | jit(_advance) 50.0 s | "
           "8.00 | 100 | 0.50x | 4.00x | no |") in text
   assert "| jit(_advance) | 100.0 | 10 | 20 | 3 | 1 |" in text  # the timed default's 100 s
+  assert "| `kinematics.py:_walk` | 5 | 50 % |" in text
