@@ -19,6 +19,11 @@ runs one child process, with the persistent compilation cache off, that
    tick, what a flag costs at run time, and whether the search took the same steps as
    the default's (a flag may change float rounding, so the same search is not promised).
 
+Then (unless ``--no-hlo``) one more, untimed child compiles the first variant again with
+XLA's text dump on (the dump itself slows compilation): each program's HLO size before
+and after optimisation, its fusions and while loops, and for the largest program the
+source functions its instructions come from (``hlo_stats``, ``hlo_sources``).
+
 Default variants: on a CPU the XLA defaults against ``--xla_backend_optimization_level=0``
 (what ``tests/conftest.py`` sets); on a GPU the defaults against
 ``--xla_gpu_autotune_level=0`` (no autotuning of matrix products and fusions). The limit:
