@@ -150,12 +150,11 @@ def _child(args) -> dict:
 
   def probe(fns, cfg, starts, goals, params, lower, upper, keys, **kw):
     t0 = time.perf_counter()
-    cbirrt.plan(fns, cfg, starts, goals, params, lower, upper, keys, time_limit=1.0,
-                max_iters=0)
+    setup = cbirrt.plan(fns, cfg, starts, goals, params, lower, upper, keys, time_limit=1.0,
+                        max_iters=0)
     out.update(setup_s=time.perf_counter() - t0, programs=summarize_events(events))
     if args.dump:  # the untimed size pass: no search
-      return cbirrt.plan(fns, cfg, starts, goals, params, lower, upper, keys, time_limit=1.0,
-                         max_iters=0)
+      return setup
     lock = contextlib.nullcontext() if args.lock is None else _locked(args.lock)
     with lock:
       res = cbirrt.plan(fns, cfg, starts, goals, params, lower, upper, keys,
