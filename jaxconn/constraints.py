@@ -152,34 +152,44 @@ def dls_step(f: jax.Array, jac: jax.Array, damping: float) -> jax.Array:
   return jnp.matmul(jac.T, y, precision=HI)
 
 
-def project(fj: Callable[[jax.Array], tuple[jax.Array, jax.Array]], q: jax.Array, lower, upper, *,
+def project(fj: Callable[[jax.Array], tuple], q: jax.Array, lower, upper, *,
             tol: float = 1e-4, max_iters: int = 50, damping: float = PROJECT_DAMPING,
             max_step: float = PROJECT_MAX_STEP, extra_ok: Callable[[jax.Array], jax.Array] | None = None):
   """Newton / DLS projection of one configuration onto ``f(q) = 0``.
 
-  `fj(q) -> (f (m,), J (m, n))`. q (n,) -> (q_proj (n,), ok bool, |f| float). Steps are
+  `fj(q) -> (f (m,), J (m, n))`, or ``(f, J, side_ok ())`` with a side condition computed
+  from the same kinematics pass. q (n,) -> (q_proj (n,), ok bool, |f| float). Steps are
   clipped to `max_step` (inf-norm) for robustness far from the manifold; iteration stops at
-  ``|f| < tol`` (2-norm). ok also requires joint limits, a finite result and `extra_ok(q)`
-  (e.g. an orientation side check).
+  ``|f| < tol`` (2-norm) or after `max_iters` steps. ok also requires joint limits, a finite
+  result, the side condition and `extra_ok(q)` (evaluated once more, after the loop).
+
+  The loop body evaluates `fj` at the current point, then steps unless it has converged, so
+  the program holds one copy of `fj` (one forward-kinematics walk) instead of three (before
+  the loop, in it, and the side check after it): a third of the projection's compile size,
+  the same iterates, one kinematics pass less per projection with a side condition.
   """
   lower = jnp.asarray(lower, q.dtype)
   upper = jnp.asarray(upper, q.dtype)
 
-  def cond(state):
-    _, _, _, i, fnorm = state
-    return (i < max_iters) & (fnorm >= tol) & jnp.isfinite(fnorm)
-
   def body(state):
-    qc, f, jac, i, _ = state
+    qc, i, _, _, _ = state
+    out = fj(qc)
+    f, jac = out[0], out[1]
+    fnorm = jnp.linalg.norm(f)
+    side = jnp.ones_like(fnorm, bool)  # like fnorm: varying inside shard_map, as the carry
+    if len(out) > 2:
+      side &= jnp.asarray(out[2], bool)
+    go = (i < max_iters) & (fnorm >= tol) & jnp.isfinite(fnorm)
     dq = dls_step(f, jac, damping)
     dq = dq * jnp.minimum(1.0, max_step / (jnp.max(jnp.abs(dq)) + 1e-12))
-    qn = qc - dq
-    fn, jn = fj(qn)
-    return qn, fn, jn, i + 1, jnp.linalg.norm(fn)
+    return jnp.where(go, qc - dq, qc), i + go.astype(i.dtype), fnorm, side, go
 
-  f0, j0 = fj(q)
-  qp, _, _, _, fnorm = jax.lax.while_loop(cond, body, (q, f0, j0, jnp.asarray(0), jnp.linalg.norm(f0)))
-  ok = (fnorm < tol) & jnp.all(qp >= lower) & jnp.all(qp <= upper) & jnp.all(jnp.isfinite(qp))
+  # Scalars made *like* q[0], so that inside shard_map they carry q's varying type.
+  like = q[0]
+  start = (q, jnp.zeros_like(like, jnp.int32), jnp.full_like(like, jnp.inf),
+           jnp.zeros_like(like, bool), jnp.ones_like(like, bool))
+  qp, _, fnorm, side, _ = jax.lax.while_loop(lambda s: s[4], body, start)
+  ok = (fnorm < tol) & side & jnp.all(qp >= lower) & jnp.all(qp <= upper) & jnp.all(jnp.isfinite(qp))
   if extra_ok is not None:
     ok = ok & extra_ok(qp)
   return qp, ok, fnorm

@@ -667,10 +667,15 @@ class Task:
 
   def residual_and_jacobian(self, q: jax.Array):
     """Residual (m,) and its analytic Jacobian (m, n) from one FK pass."""
+    return self._residual_jacobian_side(q)[:2]
+
+  def _residual_jacobian_side(self, q: jax.Array):
+    """Residual, Jacobian and the side condition (True without one) from one FK pass."""
     pos, mat, jacp, jacr = kin.site_jacobians(self.chain, q, self.tool_sites)
     f = jnp.concatenate([c.residual(pos, mat) for c in self.constraints])
     jac = jnp.concatenate([c.jacobian(pos, mat, jacp, jacr) for c in self.constraints])
-    return f, jac
+    side = jnp.bool_(True) if self.axis_up is None else cons.axis_up_ok(self.axis_up, mat)
+    return f, jac, side
 
   def jacobian(self, q: jax.Array) -> jax.Array:
     """Constraint Jacobian (m, n), analytic (tested against finite differences)."""
@@ -689,8 +694,8 @@ class Task:
   def project(self, q: jax.Array, tol: float = 1e-4, max_iters: int = 50,
               damping: float = cons.PROJECT_DAMPING):
     """Projects q (n,) onto the manifold -> (q (n,), ok, |f|); ok includes limits + side check."""
-    return cons.project(self.residual_and_jacobian, q, self.lower, self.upper, tol=tol,
-                        max_iters=max_iters, damping=damping, extra_ok=self.side_ok)
+    return cons.project(self._residual_jacobian_side, q, self.lower, self.upper, tol=tol,
+                        max_iters=max_iters, damping=damping)
 
   def nullspace(self, q: jax.Array) -> jax.Array:
     """Orthonormal basis (n, n - m) of the constraint Jacobian's null space at q."""

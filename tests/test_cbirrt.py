@@ -190,6 +190,27 @@ def test_chunked_edge_check_gives_the_full_edge_verdict():
   assert not np.asarray(full)[(segs > chunk) & (segs <= most)].all()
   assert not np.asarray(got)[segs > most].any()
   assert not np.asarray(chunked(qa, qb, np.zeros(400, bool))).any()  # inactive: no verdict
+  # check_end (the planner's loops, whose steps leave their point check to the edge):
+  # the verdict and qb's own point check, with one-segment edges taking a round.
+  qb[::5] *= 1.0 + 3e-3  # some ends just off the sphere, beyond the 1e-3 point tolerance
+  ends = jax.jit(jax.vmap(lambda b: cbirrt._point_ok(toy.SPHERE, cfg, b, scene, lo, hi,
+                                                     cbirrt._STRICT)))(qb)
+  full = jax.jit(jax.vmap(lambda a, b: cbirrt._edge(toy.SPHERE, cfg, a, b, scene, lo, hi,
+                                                    cbirrt._STRICT)[2]))(qa, qb)
+  with_end = jax.jit(jax.vmap(lambda a, b: cbirrt._edge_ok(
+      toy.SPHERE, cfg, a, b, scene, lo, hi, True, check_end=True)))(qa, qb)
+  np.testing.assert_array_equal(np.asarray(with_end), np.asarray(full) & np.asarray(ends))
+  assert (np.asarray(full) & ~np.asarray(ends)).sum() >= 5  # valid edges to invalid ends
+  # One-segment edges (no interior point): only qb's check can fail them.
+  near = np.array(jax.vmap(lambda q: toy.SPHERE.project(q, None)[0])(
+      jnp.asarray(qa[:40] + 0.3 * cbirrt._spacing(cfg) * d[:40], jnp.float32)))
+  near[::2] *= 1.0 + 3e-3
+  one = jax.jit(jax.vmap(lambda a, b: cbirrt._edge_ok(
+      toy.SPHERE, cfg, a, b, scene, lo, hi, True, check_end=True)))(qa[:40], near)
+  near_ok = jax.vmap(lambda b: cbirrt._point_ok(toy.SPHERE, cfg, b, scene, lo, hi,
+                                                cbirrt._STRICT))(near)
+  np.testing.assert_array_equal(np.asarray(one), np.asarray(near_ok))
+  assert 5 <= np.asarray(one).sum() <= 20  # the perturbed half fails
 
 
 def test_lanes_solve_each_query_with_its_fastest_lane():

@@ -91,3 +91,53 @@ def test_fixed_orientation_side_check():
   flipped = (np.asarray(fnorm) < 1e-4) & (up < -0.9)
   assert flipped.any()
   assert not ok[flipped].any()
+
+
+@pytest.mark.parametrize("name", ["dual", "fixed_orientation"])  # without / with a side check
+def test_project_inside_shard_map_equals_vmap(name):
+  # The planner runs the projection under shard_map, where a loop's carry must keep one
+  # varying type: the loop's initial scalars and the side condition (a constant where the
+  # task has none) are made like q. Same points, bitwise, as the plain vmap.
+  task = tasks.get_task(name)
+  q0 = task.random_q(jax.random.PRNGKey(2), (8,))
+  plain = jax.jit(jax.vmap(task.project))(q0)
+  mesh = jax.make_mesh((1,), ("batch",))
+  spec = jax.sharding.PartitionSpec("batch")
+  sharded = jax.jit(jax.shard_map(jax.vmap(task.project), mesh=mesh, in_specs=spec,
+                                  out_specs=spec))(
+      jax.device_put(q0, jax.sharding.NamedSharding(mesh, spec)))
+  for a, b in zip(plain, sharded):
+    np.testing.assert_array_equal(np.asarray(a), np.asarray(b))
+
+
+def test_project_follows_the_clipped_dls_iteration():
+  # A hand-checkable manifold, the unit circle f = |q|^2 - 1, against the same iteration
+  # in float64 NumPy: DLS steps J^T (J J^T + mu)^-1 f clipped to max_step (inf-norm) until
+  # |f| < tol or max_iters steps; ok needs convergence and the limits.
+  def fj(q):
+    return jnp.stack([q @ q - 1.0]), 2.0 * q[None, :]
+
+  def ref(q, max_iters, tol=1e-4, mu=cons.PROJECT_DAMPING, clip=cons.PROJECT_MAX_STEP):
+    q = np.asarray(q, np.float64)
+    for i in range(max_iters + 1):
+      f, jac = np.array([q @ q - 1.0]), 2.0 * q[None, :]
+      if abs(f[0]) < tol or i == max_iters:
+        return q, abs(f[0])
+      dq = jac.T @ np.linalg.solve(jac @ jac.T + mu * np.eye(1), f)
+      q = q - dq * min(1.0, clip / (np.abs(dq).max() + 1e-12))
+
+  lo, hi = -np.ones(2) * 3, np.ones(2) * 3
+  for q0, iters in [((2.5, 0.0), 50), ((0.3, -0.2), 50), ((2.5, 0.0), 2), ((0.6, 0.8), 50)]:
+    q, ok, fnorm = cons.project(fj, jnp.asarray(q0, jnp.float32), lo, hi, max_iters=iters)
+    q_ref, f_ref = ref(q0, iters)
+    np.testing.assert_allclose(np.asarray(q), q_ref, atol=1e-5)
+    assert bool(ok) == (f_ref < 1e-4)
+  # (2.5, 0) needs its first steps clipped (to 2.0, 1.5): two steps end far from the circle.
+  _, ok, fnorm = cons.project(fj, jnp.asarray([2.5, 0.0]), lo, hi, max_iters=2)
+  np.testing.assert_allclose(float(fnorm), 1.5 ** 2 - 1.0, rtol=1e-6)
+  assert not bool(ok)
+  # A side condition from the same pass (the upper half-plane) and limits gate ok.
+  side = lambda q: (*fj(q), q[1] > 0)  # noqa: E731
+  assert bool(cons.project(side, jnp.asarray([0.3, 0.4]), lo, hi)[1])
+  assert not bool(cons.project(side, jnp.asarray([0.3, -0.4]), lo, hi)[1])
+  assert not bool(cons.project(fj, jnp.asarray([0.3, 0.4]), lo, np.array([0.5, 0.5]))[1])

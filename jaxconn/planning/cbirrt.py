@@ -342,14 +342,17 @@ class _Step(NamedTuple):
 
 def _propose(fns: ConstrainedFns, cfg: CBiRRTConfig, x: jax.Array,
              target: jax.Array, target_on: jax.Array, params: Any,
-             lower: jax.Array, upper: jax.Array, latent: jax.Array | None = None
-             ) -> _Step:
+             lower: jax.Array, upper: jax.Array, latent: jax.Array | None = None,
+             check_point: bool = True) -> _Step:
   """x (W,), target (W,), target_on () -> step toward target.
 
   Everything but the edge check (``_with_edge``): a step of at most ``step``,
   projected (or landing on an on-manifold target within one step), making
   progress, not longer than ``lam * step``, at a valid point. ``reached``: at
-  the target in the space the step steers in.
+  the target in the space the step steers in. ``check_point=False`` leaves the
+  new point's check to the edge check (``_edge_ok(..., check_end=True)``, which
+  evaluates it among its points anyway): the planner's loops then hold one copy
+  of the point check (kinematics and collision) instead of two.
 
   Nodes are q (W = n) or, with ``fns.chart`` (the latent planner), [q, z]
   (W = n + d). There ``latent`` () picks the steering space: z moves by at
@@ -393,7 +396,8 @@ def _propose(fns: ConstrainedFns, cfg: CBiRRTConfig, x: jax.Array,
   ok = land | jnp.asarray(ok_proj, bool)
   ok &= gap(x_new) < dist  # progress
   ok &= length <= cfg.lam * cfg.step
-  ok &= _point_ok(fns, cfg, q_new, params, lower, upper, _STRICT)
+  if check_point:
+    ok &= _point_ok(fns, cfg, q_new, params, lower, upper, _STRICT)
   x_new = jnp.where(there, x, x_new)
   ok |= there
   close = gap(x_new) <= cfg.reach_eps
@@ -408,11 +412,13 @@ def _with_edge(step: _Step, edge_ok: jax.Array) -> _Step:
 
 def _edge_ok(fns: ConstrainedFns, cfg: CBiRRTConfig, qa: jax.Array, qb: jax.Array,
              params: Any, lower: jax.Array, upper: jax.Array,
-             active: jax.Array | bool = True) -> jax.Array:
+             active: jax.Array | bool = True, check_end: bool = False) -> jax.Array:
   """The planning-time edge verdict () of qa -> qb: ``_edge``'s (strict slack, up
   to ``max_edge_segments``) on the same points, evaluated ``_edge_chunk(cfg)``
   interior points per round of a while loop that stops at the edge's end or its
-  first failure.
+  first failure. ``check_end``: qb's point check too (``_edge`` and
+  ``_point_ok(qb)``); the rounds then cover qb, so an edge of one segment takes
+  a round instead of none.
 
   One copy of the projection and point checks in the program (a switch over
   static edge sizes held one per size, the bulk of the compile time), and under
@@ -425,21 +431,24 @@ def _edge_ok(fns: ConstrainedFns, cfg: CBiRRTConfig, qa: jax.Array, qb: jax.Arra
   segments = jnp.clip(need, 1, most).astype(jnp.int32)
   bound = _STRICT * cfg.edge_resolution
 
+  last_k = segments if check_end else segments - 1  # the last point checked
+
   def body(c):
     r, prev, ok = c
     k = 1 + r * chunk + jnp.arange(chunk)
     t = (k / segments).astype(qa.dtype)
     projected, proj_ok = jax.vmap(lambda q: fns.project(q, params))(qa + t[:, None] * (qb - qa))
     interior = k < segments
-    points = jnp.where(interior[:, None], projected, qb)
+    points = jnp.where(interior[:, None], projected, qb)  # qb from k = segments on
     point_ok = jax.vmap(
         lambda q: _point_ok(fns, cfg, q, params, lower, upper, _STRICT))(points)
     gaps = jnp.linalg.norm(jnp.diff(jnp.concatenate([prev[None], points]), axis=0), axis=-1)
-    ok &= jnp.all((jnp.asarray(proj_ok, bool) & point_ok) | ~interior) & jnp.all(gaps <= bound)
+    ok &= (jnp.all(((jnp.asarray(proj_ok, bool) | ~interior) & point_ok) | (k > last_k))
+           & jnp.all(gaps <= bound))
     return r + 1, points[-1], ok
 
   _, last, ok = jax.lax.while_loop(
-      lambda c: c[2] & (1 + c[0] * chunk < segments), body,
+      lambda c: c[2] & (1 + c[0] * chunk <= last_k), body,
       (jnp.int32(0), qa, (need <= most) & active))
   return ok & (jnp.linalg.norm(qb - last) <= bound)
 
@@ -467,8 +476,8 @@ def _init(fns: ConstrainedFns, cfg: CBiRRTConfig, start: jax.Array,
           goal: jax.Array, key: jax.Array, params: Any, lower: jax.Array,
           upper: jax.Array) -> PlanState:
   """start (n,), goal (n,), key (2,) -> initial search state of one problem."""
-  ok = (_point_ok(fns, cfg, start, params, lower, upper, _STRICT)
-        & _point_ok(fns, cfg, goal, params, lower, upper, _STRICT))
+  ok = jnp.all(jax.vmap(  # one copy of the point check for both ends
+      lambda q: _point_ok(fns, cfg, q, params, lower, upper, _STRICT))(jnp.stack([start, goal])))
   zero = jnp.int32(0)
   start, goal = _lift(fns, start), _lift(fns, goal)
   return PlanState(
@@ -550,7 +559,7 @@ def _propose_tick(fns: ConstrainedFns, cfg: CBiRRTConfig, s: PlanState,
   """Tick phase 2: the current extension's next step, before its edge check."""
   x = s.trees.nodes[s.grow, s.cur]
   return _propose(fns, cfg, x, s.target, s.target_on, params, lower, upper,
-                  latent=s.latent)
+                  latent=s.latent, check_point=False)
 
 
 def _commit(fns: ConstrainedFns, cfg: CBiRRTConfig, s: PlanState, step: _Step,
@@ -563,7 +572,7 @@ def _commit(fns: ConstrainedFns, cfg: CBiRRTConfig, s: PlanState, step: _Step,
   active = s.status == Status.TIMEOUT
   q = _q(fns, s.trees.nodes[s.grow, s.cur])
   step = _with_edge(step, _edge_ok(fns, cfg, q, _q(fns, step.q), params, lower, upper,
-                                   active))
+                                   active, check_end=True))
   is_ext = s.phase == _EXTEND
   joined = ~is_ext & step.reached  # CONNECT reached the other tree's node
   want = active & step.moved & ~joined
@@ -619,10 +628,11 @@ def _steer_batch(fns: ConstrainedFns, cfg: CBiRRTConfig, params_axes: Any,
   rows = jnp.arange(q_from.shape[0])
   seg = jnp.zeros((q_from.shape[0], num) + q_from.shape[1:], q_from.dtype)
   propose = jax.vmap(
-      lambda q, t, p: _propose(fns, cfg, q, t, jnp.bool_(True), p, lower, upper),
+      lambda q, t, p: _propose(fns, cfg, q, t, jnp.bool_(True), p, lower, upper,
+                               check_point=False),
       in_axes=(0, 0, params_axes))
   check = jax.vmap(
-      lambda q, qn, p, a: _edge_ok(fns, cfg, q, qn, p, lower, upper, a),
+      lambda q, qn, p, a: _edge_ok(fns, cfg, q, qn, p, lower, upper, a, check_end=True),
       in_axes=(0, 0, params_axes, 0))
 
   def body(c):
