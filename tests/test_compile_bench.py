@@ -68,3 +68,23 @@ def test_markdown_rows_and_ratios():
           "8.00 | 100 | 0.50x | 4.00x | no |") in text
   assert "| jit(_advance) | 100.0 | 10 | 20 | 3 | 1 |" in text  # the timed default's 100 s
   assert "| `kinematics.py:_walk` | 5 | 50 % |" in text
+
+
+def test_edge_reach_summary_pools_rounds_and_compares_searches():
+  import edge_reach  # noqa: E402 (bench/ is on the path above)
+
+  def run(reach, chunk, ms, ticks=10):
+    return {"reach": reach, "chunk": chunk, "ms_per_tick": ms, "setup_s": 60.0,
+            "ticks": ticks, "iterations": [3], "status": [1]}
+
+  runs = [run(1.5, 16, [2.0, 4.0, 3.0]), run(1.5, 16, [5.0, 1.0, 2.0]),
+          run(1.15, 12, [1.0, 1.5, 2.0]), run(1.15, 12, [1.2, 1.1, 9.0], ticks=11)]
+  s = edge_reach.summarize(runs)
+  assert list(s) == ["1.5", "1.15"]
+  assert s["1.5"]["median_ms"] == 2.5 and s["1.5"]["round_ms"] == [3.0, 2.0]  # of 6, of 3
+  assert s["1.15"]["median_ms"] == 1.35 and s["1.15"]["chunk"] == 12
+  assert s["1.5"]["same_search"] and not s["1.15"]["same_search"]  # 11 ticks in one run
+  text = edge_reach.markdown({"summary": s, "task": "t", "command": "c", "device": "cpu: cpu",
+                              "repeats": 3, "rounds": 2,
+                              "environment": {"jax": "x", "git_commit": "y"}})
+  assert "| 1.15 | 12 | 1.35 | 1.50, 1.20 | 0.54x | 60, 60 | no |" in text

@@ -118,6 +118,13 @@ _GROWTH = 8
 # disabled but still evaluated, and on the CPU every row costs its share).
 _SHORTCUT_LANES = {"cpu": 8}
 _SHORTCUT_LANES_DEFAULT = 256
+# Reach of one planning-time edge-check round, in steps (``_edge_chunk``). On a
+# CPU every evaluated point costs time, so a round covers about an unstretched
+# step (dual_fixed: 12 points; 1.9 -> 1.3-1.7 ms per tick against 1.5, the same
+# search); on a GPU a round's latency costs, so it covers steps that their
+# projection stretched by up to about 1.4x in one round.
+_EDGE_REACH = {"cpu": 1.15}
+_EDGE_REACH_DEFAULT = 1.5
 
 
 class Status(enum.IntEnum):
@@ -328,9 +335,11 @@ def _spacing(cfg: CBiRRTConfig) -> float:
 
 
 def _edge_chunk(cfg: CBiRRTConfig) -> int:
-  """Interior points the planning-time edge check evaluates per round: a step of
-  up to 1.5 ``step`` (nearly all of them) needs one round."""
-  return max(1, min(math.ceil(1.5 * cfg.step / _spacing(cfg)), cfg.max_edge_segments) - 1)
+  """Points the planning-time edge check evaluates per round, for the default
+  backend: a step up to about ``_EDGE_REACH`` x ``step`` long needs one round.
+  Verdicts do not depend on it, only the work and rounds per tick do."""
+  reach = _EDGE_REACH.get(jax.default_backend(), _EDGE_REACH_DEFAULT)
+  return max(1, min(math.ceil(reach * cfg.step / _spacing(cfg)), cfg.max_edge_segments) - 1)
 
 
 class _Step(NamedTuple):
