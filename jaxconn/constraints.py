@@ -154,14 +154,14 @@ def dls_step(f: jax.Array, jac: jax.Array, damping: float) -> jax.Array:
 
 def project(fj: Callable[[jax.Array], tuple], q: jax.Array, lower, upper, *,
             tol: float = 1e-4, max_iters: int = 50, damping: float = PROJECT_DAMPING,
-            max_step: float = PROJECT_MAX_STEP, extra_ok: Callable[[jax.Array], jax.Array] | None = None):
+            max_step: float = PROJECT_MAX_STEP):
   """Newton / DLS projection of one configuration onto ``f(q) = 0``.
 
   `fj(q) -> (f (m,), J (m, n))`, or ``(f, J, side_ok ())`` with a side condition computed
   from the same kinematics pass. q (n,) -> (q_proj (n,), ok bool, |f| float). Steps are
   clipped to `max_step` (inf-norm) for robustness far from the manifold; iteration stops at
   ``|f| < tol`` (2-norm) or after `max_iters` steps. ok also requires joint limits, a finite
-  result, the side condition and `extra_ok(q)` (evaluated once more, after the loop).
+  result and the side condition (e.g. an orientation side check) at the result.
 
   The loop body evaluates `fj` at the current point, then steps unless it has converged, so
   the program holds one copy of `fj` (one forward-kinematics walk) instead of three (before
@@ -190,8 +190,6 @@ def project(fj: Callable[[jax.Array], tuple], q: jax.Array, lower, upper, *,
            jnp.zeros_like(like, bool), jnp.ones_like(like, bool))
   qp, _, fnorm, side, _ = jax.lax.while_loop(lambda s: s[4], body, start)
   ok = (fnorm < tol) & side & jnp.all(qp >= lower) & jnp.all(qp <= upper) & jnp.all(jnp.isfinite(qp))
-  if extra_ok is not None:
-    ok = ok & extra_ok(qp)
   return qp, ok, fnorm
 
 

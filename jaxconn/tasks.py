@@ -674,8 +674,7 @@ class Task:
     pos, mat, jacp, jacr = kin.site_jacobians(self.chain, q, self.tool_sites)
     f = jnp.concatenate([c.residual(pos, mat) for c in self.constraints])
     jac = jnp.concatenate([c.jacobian(pos, mat, jacp, jacr) for c in self.constraints])
-    side = jnp.bool_(True) if self.axis_up is None else cons.axis_up_ok(self.axis_up, mat)
-    return f, jac, side
+    return f, jac, self._side(mat)
 
   def jacobian(self, q: jax.Array) -> jax.Array:
     """Constraint Jacobian (m, n), analytic (tested against finite differences)."""
@@ -685,8 +684,11 @@ class Task:
     """Side condition of the orientation constraint (True when there is none)."""
     if self.axis_up is None:
       return jnp.asarray(True)
-    _, mat = self.tool_poses(q)
-    return cons.axis_up_ok(self.axis_up, mat)
+    return self._side(self.tool_poses(q)[1])
+
+  def _side(self, mat: jax.Array) -> jax.Array:
+    """The side condition from tool frame rotations (k, 3, 3) (True without one)."""
+    return jnp.bool_(True) if self.axis_up is None else cons.axis_up_ok(self.axis_up, mat)
 
   def in_limits(self, q: jax.Array) -> jax.Array:
     return jnp.all(q >= self.lower) & jnp.all(q <= self.upper)
