@@ -26,7 +26,9 @@ source functions its instructions come from (``hlo_stats``, ``hlo_sources``).
 
 Default variants: on a CPU the XLA defaults against ``--xla_backend_optimization_level=0``
 (what ``tests/conftest.py`` sets); on a GPU the defaults against
-``--xla_gpu_autotune_level=0`` (no autotuning of matrix products and fusions). The limit:
+``--xla_gpu_autotune_level=0`` (no autotuning of matrix products and fusions) and
+``--xla_gpu_enable_command_buffer=+WHILE,+CONDITIONAL`` (loops as CUDA-graph nodes, run on the
+device without a host round trip per iteration). The limit:
 compilation is host CPU work, one thread per program; a tick is a chain of small
 dependent kernels, latency-bound on a GPU. Writes ``<out>/compile_<platform>.json`` and
 ``.md`` (atomically) with device, versions and the command.
@@ -51,7 +53,11 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 BACKEND_COMPILE = "/jax/core/compile/backend_compile_duration"
 VARIANTS = {
     "cpu": {"default": "", "O0": "--xla_backend_optimization_level=0"},
-    "gpu": {"default": "", "autotune0": "--xla_gpu_autotune_level=0"},
+    "gpu": {"default": "", "autotune0": "--xla_gpu_autotune_level=0",
+            # while loops and conditionals as CUDA-graph nodes (not in XLA's default command
+            # buffer types): the tick's loops then need no device-to-host copy of their
+            # predicate per iteration, the latency lever for one query alone
+            "graph_while": "--xla_gpu_enable_command_buffer=+WHILE,+CONDITIONAL"},
 }
 
 
@@ -206,20 +212,24 @@ def _spawn(args, name: str, flags: str, lock: str | None, dump: str | None) -> s
 
 
 def _collect(name: str, proc: subprocess.Popen) -> dict:
+  """-> the child's RESULT, or {"failed": why} (a flag that crashes XLA costs its own row,
+  not the other variants' results)."""
   text, _ = proc.communicate()
   lines = [ln for ln in text.splitlines() if ln.startswith("RESULT ")]
   if proc.returncode != 0 or not lines:
-    raise SystemExit(f"compile: variant {name!r} failed (exit {proc.returncode}); "
-                     "its error is above")
+    why = f"exit {proc.returncode}" + ("" if lines else ", no result")
+    print(f"[compile] {name}: failed ({why}); its error is above", flush=True)
+    return {"failed": why}
   return json.loads(lines[-1][len("RESULT "):])
 
 
 def markdown(result: dict) -> str:
   env, rows = result["environment"], result["variants"]
-  base = rows.get("default")
+  ok = {n: r for n, r in rows.items() if "failed" not in r}
+  base = ok.get("default")
   lines = [f"# Planner compilation: {result['task']}, batch {result['batch']}", "",
            f"`{result['command']}`", "",
-           f"Device {rows[next(iter(rows))]['device']}, jax {env['jax']}, commit "
+           f"Device {next(iter(ok.values()))['device']}, jax {env['jax']}, commit "
            f"{env['git_commit']}; persistent compilation cache off; "
            f"{'children in parallel, searches one at a time' if result['parallel'] > 1 else 'one variant at a time'}. "
            "Set-up: wall time of `cbirrt.plan` with no iterations (transfers, initialisation, "
@@ -230,6 +240,10 @@ def markdown(result: dict) -> str:
            "ticks | set-up vs default | tick vs default | same search |",
            "|---|---|---|---|---|---|---|---|---|---|"]
   for name, r in rows.items():
+    if "failed" in r:
+      lines.append(f"| {name} | `{r['flags'] or '(none)'}` | failed ({r['failed']}) "
+                   "| - | - | - | - | - | - | - |")
+      continue
     top = next(iter(r["programs"].items()), ("-", {"s": 0.0}))
     same = "-" if base is None or name == "default" else (
         "yes" if (r["steps"], r["status"]) == (base["steps"], base["status"]) else "no")
@@ -306,9 +320,12 @@ def main(argv=None) -> int:
       for n, f, dump, proc in procs:
         r = _collect(n, proc)
         if dump:
-          hlo = {"variant": first, "flags": f, "programs": r["hlo"]}
+          if "failed" not in r:
+            hlo = {"variant": first, "flags": f, "programs": r["hlo"]}
           continue
         rows[n] = {"flags": f, **r}
+        if "failed" in r:
+          continue
         print(f"[compile] {n}: set-up {r['setup_s']:.1f} s, {r['ms_per_tick']:.2f} ms / tick",
               flush=True)
   sys.path[:0] = [str(ROOT), str(ROOT / "bench")]
@@ -319,7 +336,10 @@ def main(argv=None) -> int:
   result = {"task": args.task, "batch": args.batch, "iters": args.iters,
             "parallel": args.parallel, "variants": rows, "hlo": hlo, "environment": env,
             "command": command}
-  plat = rows[next(iter(rows))]["device"].split(":")[0]
+  done = [r for r in rows.values() if "failed" not in r]
+  if not done:
+    raise SystemExit("compile: every variant failed; their errors are above")
+  plat = done[0]["device"].split(":")[0]
   text = markdown(result)
   write_results(f"compile_{plat}", result, text, out=args.out)
   print(text)

@@ -122,10 +122,11 @@ fi
 [[ ",$STAGES," == *",lanes,"* ]] && run lanes "${LANES_S:-480}" \
   python3 bench/lanes.py --out results/gpu_lanes --checkpoint "/tmp/runs/{task}" ${LANES_ARGS:-}
 # compile: the planner programs' compile time and HLO size, XLA defaults against no autotuning
-# (bench/compile.py; both variants and the untimed HLO pass compile side by side on the host,
-# the timed searches one at a time; each compiles for about 5 min on an H200 host)
+# and against loops as CUDA-graph nodes (bench/compile.py; the three variants and the untimed
+# HLO pass compile side by side on the host, the timed searches one at a time; each compiled
+# for about 5 min on an H200 host before session 34 halved the programs)
 [[ ",$STAGES," == *",compile,"* ]] && run compile "${COMPILE_S:-480}" \
-  python3 bench/compile.py --task dual_fixed --parallel 3 --out results/gpu_compile ${COMPILE_ARGS:-}
+  python3 bench/compile.py --task dual_fixed --parallel 4 --out results/gpu_compile ${COMPILE_ARGS:-}
 # allpairs: every start x goal pair of 100 dual_fixed scenes (models from the models stage)
 [[ ",$STAGES," == *",allpairs,"* ]] && run allpairs "${ALLPAIRS_S:-540}" \
   python3 -m jaxconn.allpairs --task dual_fixed --scenes 100 --time-limit 10 --max-candidates 8 \

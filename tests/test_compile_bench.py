@@ -13,7 +13,9 @@ import compile as compile_bench  # noqa: E402
 def test_variants():
   assert compile_bench.parse_variants("cpu") == {
       "default": "", "O0": "--xla_backend_optimization_level=0"}
-  assert compile_bench.parse_variants("gpu")["autotune0"] == "--xla_gpu_autotune_level=0"
+  gpu = compile_bench.parse_variants("gpu")
+  assert gpu["autotune0"] == "--xla_gpu_autotune_level=0" and gpu["default"] == ""
+  assert gpu["graph_while"] == "--xla_gpu_enable_command_buffer=+WHILE,+CONDITIONAL"
   assert compile_bench.parse_variants("a=; b = --x=1 --y=2") == {"a": "", "b": "--x=1 --y=2"}
   for bad in ("nonsense", "=--x", ";"):
     with pytest.raises(ValueError, match="--variants"):
@@ -68,6 +70,23 @@ def test_markdown_rows_and_ratios():
           "8.00 | 100 | 0.50x | 4.00x | no |") in text
   assert "| jit(_advance) | 100.0 | 10 | 20 | 3 | 1 |" in text  # the timed default's 100 s
   assert "| `kinematics.py:_walk` | 5 | 50 % |" in text
+  # a variant whose child crashed keeps a row and leaves the others' ratios alone
+  result["variants"]["bad"] = {"flags": "--x=1", "failed": "exit -11, no result"}
+  text = compile_bench.markdown(result)
+  assert "| bad | `--x=1` | failed (exit -11, no result) | - |" in text
+  assert "8.00 | 100 | 0.50x | 4.00x | no |" in text
+
+
+def test_failed_child_becomes_a_row(capsys):
+  class Proc:
+    returncode = -11
+    def communicate(self):
+      return "compiling\n", None
+  assert compile_bench._collect("graph_while", Proc()) == {"failed": "exit -11, no result"}
+  assert "graph_while: failed (exit -11, no result)" in capsys.readouterr().out
+  Proc.returncode = 0
+  Proc.communicate = lambda self: ('RESULT {"setup_s": 1.0}\n', None)
+  assert compile_bench._collect("default", Proc()) == {"setup_s": 1.0}
 
 
 def test_edge_reach_summary_pools_rounds_and_compares_searches():
