@@ -25,24 +25,27 @@ def solve(task, target_pos, target_mat, q0, *, max_iters: int = 100, tol: float 
   """LM / DLS IK from one seed q0 (n,) -> (q (n,), |e| of the tool pose error).
 
   Steps are clipped (inf-norm `max_step`) and the iterate is clamped to the joint limits.
+  The loop body evaluates the pose error and its Jacobian at the current iterate, then
+  steps unless it has converged (|e| < tol) or used `max_iters` steps: one copy of the
+  kinematics in the program instead of two (before the loop and in it), the same iterates.
   """
   lower = jnp.asarray(task.lower, q0.dtype)
   upper = jnp.asarray(task.upper, q0.dtype)
-  fj = lambda q: task.ik_residual_and_jacobian(q, target_pos, target_mat)  # noqa: E731
-
-  def cond(s):
-    return (s[3] < max_iters) & (s[4] >= tol)
 
   def body(s):
-    q, f, jac, i, _ = s
+    q, i, _, _ = s
+    f, jac = task.ik_residual_and_jacobian(q, target_pos, target_mat)
+    e = jnp.linalg.norm(f)
+    go = (i < max_iters) & (e >= tol)  # NaN: False, stop
     dq = cons.dls_step(f, jac, damping)
     dq = dq * jnp.minimum(1.0, max_step / (jnp.max(jnp.abs(dq)) + 1e-12))
-    q = jnp.clip(q - dq, lower, upper)
-    f, jac = fj(q)
-    return q, f, jac, i + 1, jnp.linalg.norm(f)
+    return jnp.where(go, jnp.clip(q - dq, lower, upper), q), i + go.astype(i.dtype), e, go
 
-  f0, j0 = fj(q0)
-  q, _, _, _, e = jax.lax.while_loop(cond, body, (q0, f0, j0, jnp.asarray(0), jnp.linalg.norm(f0)))
+  like = q0[0]  # loop scalars like q0's entries (their varying type inside shard_map)
+  q, _, e, _ = jax.lax.while_loop(
+      lambda s: s[3], body,
+      (q0, jnp.zeros_like(like, jnp.int32), jnp.full_like(like, jnp.inf),
+       jnp.ones_like(like, bool)))
   return q, jnp.where(jnp.isfinite(e), e, jnp.inf)
 
 

@@ -200,3 +200,39 @@ def test_solve_batch_repairs_only_the_unsolved_poses_with_their_own_seeds(monkey
   np.testing.assert_array_equal(q[1], -np.ones((R, n)))
   np.testing.assert_array_equal(keep[1], [False, False, True, False])
   np.testing.assert_array_equal(err[1], np.zeros(R))
+
+
+def test_solve_follows_the_clamped_dls_iteration():
+  # ik.solve's loop on a hand-checkable problem (f = |q|^2 - 1, the unit circle, through a
+  # stand-in task), against the same iteration in float64 NumPy: DLS steps clipped to max_step
+  # (inf-norm), the iterate clamped to the limits after each step, until |f| < tol or
+  # max_iters steps; the returned error is |f| at the returned q.
+  import types
+  fake = types.SimpleNamespace(
+      lower=np.array([-3.0, -3.0]), upper=np.array([3.0, 0.5]),
+      ik_residual_and_jacobian=lambda q, tp, tm: (jnp.stack([q @ q - 1.0]), 2.0 * q[None, :]))
+
+  def ref(q, max_iters, tol=1e-5, mu=1e-4, clip=0.3):
+    q = np.asarray(q, np.float64)
+    for i in range(max_iters + 1):
+      f, jac = np.array([q @ q - 1.0]), 2.0 * q[None, :]
+      if abs(f[0]) < tol or i == max_iters:
+        return q, abs(f[0]), i
+      dq = jac.T @ np.linalg.solve(jac @ jac.T + mu * np.eye(1), f)
+      q = np.clip(q - dq * min(1.0, clip / (np.abs(dq).max() + 1e-12)), fake.lower, fake.upper)
+
+  # (2.5, 0): clipped steps of 0.3; (0.3, 0.9): the upper limit 0.5 of q1 binds at once;
+  # max_iters 0 and 1; a start on the circle takes no step.
+  for q0, iters in [((2.5, 0.0), 100), ((2.5, 0.0), 3), ((0.3, 0.9), 100), ((0.2, 0.1), 0),
+                    ((0.2, 0.1), 1), ((0.6, 0.8), 100)]:
+    q, e = ik.solve(fake, None, None, jnp.asarray(q0, jnp.float32), max_iters=iters)
+    q_ref, e_ref, steps = ref(q0, iters)
+    np.testing.assert_allclose(np.asarray(q), q_ref, atol=2e-6)
+    np.testing.assert_allclose(float(e), e_ref, atol=5e-6)
+  # the limit held: the solution with q1 <= 0.5 on the circle has q0 = sqrt(0.75)
+  q, e = ik.solve(fake, None, None, jnp.asarray([0.3, 0.9]))
+  np.testing.assert_allclose(np.asarray(q), [np.sqrt(0.75), 0.5], atol=1e-5)
+  assert float(e) < 1e-5
+  # a NaN start stops at once with an infinite error instead of iterating on NaN
+  q, e = ik.solve(fake, None, None, jnp.asarray([np.nan, 0.0], jnp.float32))
+  assert np.isinf(float(e))
