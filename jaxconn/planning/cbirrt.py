@@ -519,17 +519,24 @@ def _begin(fns: ConstrainedFns, cfg: CBiRRTConfig, s: PlanState, params: Any,
     key, k_sample, k_bias, k_mode = jax.random.split(s.key, 4)
 
   ext_grow = s.iteration % 2
+  # Only a tick that begins an extension uses its sample. The others project the current
+  # node instead, which lies on the manifold, so their projection loop stops at its first
+  # evaluation: one kinematics pass instead of a sample's projection (tens of iterations
+  # from a uniform sample). The sample's value matters only where ``begin`` holds, so the
+  # search is the same.
+  here = _q(fns, s.trees.nodes[s.grow, s.cur])
+  settle = lambda q: jnp.where(begin, q, here)  # noqa: E731
   if chart is not None:  # a latent sample, decoded and projected
     z_rand = chart.sample_scale * jax.random.normal(k_sample, (chart.dim,), lower.dtype)
     q_dec = chart.decode(z_rand).astype(lower.dtype)
-    q_proj, ok_proj = fns.project(q_dec, params)
+    q_proj, ok_proj = fns.project(settle(q_dec), params)
     rand_on = jnp.asarray(ok_proj, bool) & jnp.all(jnp.isfinite(q_proj))
     q_rand = jnp.concatenate([jnp.where(rand_on, q_proj, q_dec), z_rand])
   else:
     q_rand = jax.random.uniform(k_sample, lower.shape, lower.dtype, lower, upper)
     rand_on = jnp.bool_(False)
   if cfg.project_samples and chart is None:
-    q_proj, ok_proj = fns.project(q_rand, params)
+    q_proj, ok_proj = fns.project(settle(q_rand), params)
     rand_on = jnp.asarray(ok_proj, bool) & jnp.all(jnp.isfinite(q_proj))
     q_rand = jnp.where(rand_on, q_proj, q_rand)
   if cfg.goal_bias > 0:
