@@ -217,7 +217,7 @@ def test_solve_follows_the_clamped_dls_iteration():
     for i in range(max_iters + 1):
       f, jac = np.array([q @ q - 1.0]), 2.0 * q[None, :]
       if abs(f[0]) < tol or i == max_iters:
-        return q, abs(f[0]), i
+        return q, abs(f[0])
       dq = jac.T @ np.linalg.solve(jac @ jac.T + mu * np.eye(1), f)
       q = np.clip(q - dq * min(1.0, clip / (np.abs(dq).max() + 1e-12)), fake.lower, fake.upper)
 
@@ -226,7 +226,7 @@ def test_solve_follows_the_clamped_dls_iteration():
   for q0, iters in [((2.5, 0.0), 100), ((2.5, 0.0), 3), ((0.3, 0.9), 100), ((0.2, 0.1), 0),
                     ((0.2, 0.1), 1), ((0.6, 0.8), 100)]:
     q, e = ik.solve(fake, None, None, jnp.asarray(q0, jnp.float32), max_iters=iters)
-    q_ref, e_ref, steps = ref(q0, iters)
+    q_ref, e_ref = ref(q0, iters)
     np.testing.assert_allclose(np.asarray(q), q_ref, atol=2e-6)
     np.testing.assert_allclose(float(e), e_ref, atol=5e-6)
   # the limit held: the solution with q1 <= 0.5 on the circle has q0 = sqrt(0.75)

@@ -521,9 +521,9 @@ def _begin(fns: ConstrainedFns, cfg: CBiRRTConfig, s: PlanState, params: Any,
   ext_grow = s.iteration % 2
   # Only a tick that begins an extension uses its sample. The others project the current
   # node instead, which lies on the manifold, so their projection loop stops at its first
-  # evaluation: one kinematics pass instead of a sample's projection (tens of iterations
-  # from a uniform sample). The sample's value matters only where ``begin`` holds, so the
-  # search is the same.
+  # evaluation: one kinematics pass instead of a sample's projection (5-10 iterations from
+  # a uniform dual_fixed sample; results/tick_sample_cpu). The sample's value matters only
+  # where ``begin`` holds, so the search is the same.
   here = _q(fns, s.trees.nodes[s.grow, s.cur])
   settle = lambda q: jnp.where(begin, q, here)  # noqa: E731
   if chart is not None:  # a latent sample, decoded and projected
