@@ -67,7 +67,7 @@ run() {  # run NAME TIMEOUT CMD...
   echo "=== $name rc=${PIPESTATUS[0]} ($(date -u +%T)) ==="
   pack
 }
-[[ ",$STAGES," == *",kin,"* ]] && run kinematics_dual_fixed 240 \
+[[ ",$STAGES," == *",kin,"* ]] && run kinematics_dual_fixed "${KIN_S:-330}" \
   python3 bench/kinematics.py --tasks dual_fixed --dataset-time --tag _dual_fixed
 [[ ",$STAGES," == *",train,"* ]] && run train 90 python3 bench/train.py --steps 200
 [[ ",$STAGES," == *",query,"* ]] && run query 45 python3 bench/query.py --repeats 100

@@ -5,9 +5,9 @@ n = 16 joints, manifold dim 10, feature dim 64::
   python -m jaxconn.train --config tocabi_dual.py        # paper settings
   python -m jaxconn.train --config tocabi_dual.py:quick  # CPU smoke run
 
-Full: training should take ~2.5 min on one H200 (a first-session probe gave
-0.56 ms/step for dual_fixed, not recorded under results/; the target is 5 min
-on an H100, not yet measured) or ~20 h on a 2-core CPU, plus
+Full: training takes ~2.5 min on one GPU (dual_fixed, bench/train.py: 0.63 ms/step on an
+H100, results/gpu_h100, the target being 5 min there; the full run took 140.6 s on an H200,
+results/gpu_h200) or ~20 h on a 2-core CPU, plus
 data generation and labelling; writes a 630 KB bundle (workdir runs/<name>).
 Quick: ~10 s of CPU training, 1-2 minutes with data and labels; the loss falls
 over its 40 epochs. Layout, variants and expected results:
