@@ -114,17 +114,10 @@ def test_project_follows_the_clipped_dls_iteration():
   # A hand-checkable manifold, the unit circle f = |q|^2 - 1, against the same iteration
   # in float64 NumPy: DLS steps J^T (J J^T + mu)^-1 f clipped to max_step (inf-norm) until
   # |f| < tol or max_iters steps; ok needs convergence and the limits.
-  def fj(q):
-    return jnp.stack([q @ q - 1.0]), 2.0 * q[None, :]
-
-  def ref(q, max_iters, tol=1e-4, mu=cons.PROJECT_DAMPING, clip=cons.PROJECT_MAX_STEP):
-    q = np.asarray(q, np.float64)
-    for i in range(max_iters + 1):
-      f, jac = np.array([q @ q - 1.0]), 2.0 * q[None, :]
-      if abs(f[0]) < tol or i == max_iters:
-        return q, abs(f[0])
-      dq = jac.T @ np.linalg.solve(jac @ jac.T + mu * np.eye(1), f)
-      q = q - dq * min(1.0, clip / (np.abs(dq).max() + 1e-12))
+  from dls_reference import circle_dls, circle_fj
+  fj = circle_fj
+  ref = lambda q, max_iters: circle_dls(  # noqa: E731
+      q, max_iters, 1e-4, cons.PROJECT_DAMPING, cons.PROJECT_MAX_STEP)
 
   lo, hi = -np.ones(2) * 3, np.ones(2) * 3
   for q0, iters in [((2.5, 0.0), 50), ((0.3, -0.2), 50), ((2.5, 0.0), 2), ((0.6, 0.8), 50)]:

@@ -208,18 +208,14 @@ def test_solve_follows_the_clamped_dls_iteration():
   # (inf-norm), the iterate clamped to the limits after each step, until |f| < tol or
   # max_iters steps; the returned error is |f| at the returned q.
   import types
+
+  from dls_reference import circle_dls, circle_fj
   fake = types.SimpleNamespace(
       lower=np.array([-3.0, -3.0]), upper=np.array([3.0, 0.5]),
-      ik_residual_and_jacobian=lambda q, tp, tm: (jnp.stack([q @ q - 1.0]), 2.0 * q[None, :]))
-
-  def ref(q, max_iters, tol=1e-5, mu=1e-4, clip=0.3):
-    q = np.asarray(q, np.float64)
-    for i in range(max_iters + 1):
-      f, jac = np.array([q @ q - 1.0]), 2.0 * q[None, :]
-      if abs(f[0]) < tol or i == max_iters:
-        return q, abs(f[0])
-      dq = jac.T @ np.linalg.solve(jac @ jac.T + mu * np.eye(1), f)
-      q = np.clip(q - dq * min(1.0, clip / (np.abs(dq).max() + 1e-12)), fake.lower, fake.upper)
+      ik_residual_and_jacobian=lambda q, tp, tm: circle_fj(q))
+  # ik.solve's defaults: tol 1e-5, damping 1e-4, max_step 0.3
+  ref = lambda q, max_iters: circle_dls(  # noqa: E731
+      q, max_iters, 1e-5, 1e-4, 0.3, fake.lower, fake.upper)
 
   # (2.5, 0): clipped steps of 0.3; (0.3, 0.9): the upper limit 0.5 of q1 binds at once;
   # max_iters 0 and 1; a start on the circle takes no step.
