@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The GPU benchmark suite in one call (device machine: Python 3.12, CUDA jax, no network).
 #
-#   bash bench/gpu_suite.sh [STAGES]   STAGES: comma list of kin,train,query,dual_data,ik,kin_all,paper,models,plan,latent,lanes,compile,allpairs
+#   bash bench/gpu_suite.sh [STAGES]   STAGES: comma list of kin,train,query,dual_data,ik,kin_all,paper,paper_plan,models,plan,latent,lanes,compile,allpairs
 #
 # Installs the wheels carried in .whl/ (mujoco, mujoco-mjx, umap-learn, ...; see README),
 # runs the benchmarks, and packs results/*gpu*, the logs and the models into one archive,
@@ -82,13 +82,25 @@ np.savez_compressed('$OUTDIR/dual_q50k.npz', q=data.load_dataset(p)['q'])"  # fo
 [[ ",$STAGES," == *",kin_all,"* ]] && run kinematics_all "${KIN_ALL_S:-200}" \
   python3 bench/kinematics.py --quick --tag _others \
   --tasks fixed_orientation,dual,tocabi_dual,tocabi_dual_fixed,triple
-if [[ ",$STAGES," == *",paper,"* ]]; then  # the full paper config of dual_fixed, end to end
-  run train_paper_dual_fixed "${PAPER_S:-420}" python3 -m jaxconn.train --config dual_fixed.py \
-    --workdir /tmp/runs/dual_fixed_paper --config.data.chunk_size=65536
-  mkdir -p "$OUTDIR/models/dual_fixed_paper"
-  cp /tmp/runs/dual_fixed_paper/{model.bundle,summary.json,config.json,loss.png,features.png} \
-    "$OUTDIR/models/dual_fixed_paper/" 2>/dev/null
-  pack
+# paper: the paper's full configuration of each task in PAPER_TASKS (default dual_fixed), end to
+# end, into /tmp/runs/<task>_paper (skipped where that model exists, e.g. carried in .gpu_models);
+# paper_plan: then the benchmark's 3 x 100 queries of that task with that model (results/gpu_paper).
+# Task by task, so a call cut by its limit still returns every task it finished. One task per
+# device call fits: about 3.5 min of training and 3 min of planning on an H100 (session 36).
+if [[ ",$STAGES," == *",paper,"* || ",$STAGES," == *",paper_plan,"* ]]; then
+  for t in ${PAPER_TASKS:-dual_fixed}; do
+    if [[ ",$STAGES," == *",paper,"* && ! -f "/tmp/runs/${t}_paper/model.bundle" ]]; then
+      run "train_paper_$t" "${PAPER_S:-420}" python3 -m jaxconn.train --config "$t.py" \
+        --workdir "/tmp/runs/${t}_paper" --config.data.chunk_size=65536
+      mkdir -p "$OUTDIR/models/${t}_paper"
+      cp /tmp/runs/${t}_paper/{model.bundle,summary.json,config.json,loss.png,features.png} \
+        "$OUTDIR/models/${t}_paper/" 2>/dev/null
+      pack
+    fi
+    [[ ",$STAGES," == *",paper_plan,"* ]] && run "plan_paper_$t" "${PLAN_S:-420}" \
+      python3 -m jaxconn.bench --out results/gpu_paper --time-limit 100 \
+      --checkpoint "/tmp/runs/${t}_paper" --task "$t" ${PLAN_ARGS:-}
+  done
 fi
 if [[ ",$STAGES," == *",models,"* ]]; then  # reduced models for the planning benchmark
   for t in ${MODEL_TASKS:-fixed_orientation dual dual_fixed triple tocabi_dual tocabi_dual_fixed}; do
