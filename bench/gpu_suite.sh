@@ -67,6 +67,8 @@ run() {  # run NAME TIMEOUT CMD...
   echo "=== $name rc=${PIPESTATUS[0]} ($(date -u +%T)) ==="
   pack
 }
+# kin / kin_all: bench/kinematics.py rewrites its JSON and Markdown after each task's measurements
+# (marked partial until the end), so a stage cut by its limit keeps the tasks it finished.
 [[ ",$STAGES," == *",kin,"* ]] && run kinematics_dual_fixed "${KIN_S:-330}" \
   python3 bench/kinematics.py --tasks dual_fixed --dataset-time --tag _dual_fixed
 [[ ",$STAGES," == *",train,"* ]] && run train 90 python3 bench/train.py --steps 200
@@ -79,7 +81,7 @@ p = data.generate('dual', dict(num_samples=50000, chunk_size=65536), '/tmp/data_
 print(f'dual 50k dataset: {time.perf_counter() - t:.1f} s -> {p}')
 np.savez_compressed('$OUTDIR/dual_q50k.npz', q=data.load_dataset(p)['q'])"  # for bench/labels.py --data
 [[ ",$STAGES," == *",ik,"* ]] && run ik "${IK_S:-300}" python3 bench/ik.py --poses 1000
-[[ ",$STAGES," == *",kin_all,"* ]] && run kinematics_all "${KIN_ALL_S:-200}" \
+[[ ",$STAGES," == *",kin_all,"* ]] && run kinematics_all "${KIN_ALL_S:-330}" \
   python3 bench/kinematics.py --quick --tag _others \
   --tasks fixed_orientation,dual,tocabi_dual,tocabi_dual_fixed,triple
 # paper: the paper's full configuration of each task in PAPER_TASKS (default dual_fixed), end to

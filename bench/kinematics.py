@@ -362,7 +362,8 @@ def ik_markdown(reach: dict[str, dict]) -> list[str]:
            "| task | poses (uniform q drawn) | restarts | iterations | repair | solved "
            "| mean solutions | unsolved: best pose error; seeds | s (incl. compile) |",
            "|---|---|---|---|---|---|---|---|---|"]
-  rows = [(name, r) for name, rs in reach.items() for r in (rs if isinstance(rs, list) else [rs])]
+  rows = [(name, r) for name, rs in reach.items() if rs is not None
+          for r in (rs if isinstance(rs, list) else [rs])]
   for name, r in rows:
     rep = r.get("repair_iters", 0)
     if not r["poses"]:
@@ -585,6 +586,11 @@ def markdown(result: dict) -> str:
       "repeats with `block_until_ready`, two random input sets alternating. MuJoCo C: a Python "
       "loop on one core (mj_kinematics; + mj_comPos + mj_jacSite per tool site for the "
       "Jacobian peer), over the accuracy configurations.", ""]
+  if not result.get("complete", True):
+    done = [n for n, t in result["tasks"].items() if t.get("ik_reachable") is not None]
+    lines += [f"**Partial results**: the run stopped before it finished (these files are "
+              f"rewritten after every task's steps); tasks complete: {', '.join(done) or 'none'}; "
+              f"{result['total_s']:.0f} s measured.", ""]
   if env["platform"] == "cpu":
     lines += ["On a CPU `mjx.kinematics` is slow (a generic tree walk with scans and gathers, on "
               "the order of 100 configurations/s), so its batch is small.", ""]
@@ -685,6 +691,7 @@ def main():
                       help="also time data.generate('dual_fixed', 50,000 samples)")
   parser.add_argument("--dataset-samples", type=int, default=50_000)
   parser.add_argument("--no-write", action="store_true")
+  parser.add_argument("--out", default=None, help="result folder (default results/)")
   parser.add_argument("--tag", default="", help="suffix of the result files' names")
   args = parser.parse_args()
   names = [n for n in args.tasks.split(",") if n]
@@ -706,7 +713,23 @@ def main():
   log(f"  ceilings: {ceil['f32_matmul_flops_per_s'] / 1e9:,.0f} GFLOP/s f32 matmul, "
       f"{ceil['copy_bytes_per_s'] / 1e9:,.1f} GB/s copy")
   result = {"benchmark": "kinematics", "quick": args.quick, "batches": batches,
-            "ceilings": ceil, "tasks": {}}
+            "ceilings": ceil, "tasks": {}, "complete": False}
+  stem = f"kinematics_{platform}" + ("_quick" if args.quick else "") + args.tag
+
+  def save(complete: bool = False) -> str:
+    """Writes the results so far (atomically; after each task's measurements and its IK check),
+    so a run stopped by a time limit keeps what it measured; ``complete``: the final write."""
+    result["complete"] = complete
+    result["targets"] = targets(result, platform)
+    result["total_s"] = time.perf_counter() - t_start
+    result["environment"] = env
+    md = markdown(result)
+    if not args.no_write:
+      for path in write_results(stem, result, md, out=args.out):
+        if complete:
+          print("wrote", path)
+    return md
+
   num_acc = 100 if args.quick else ACCURACY_CONFIGS
   for i, name in enumerate(names):
     task = tasks_lib.get_task(name)
@@ -725,33 +748,27 @@ def main():
         f"{agree['disagree_within_margin']} within margin, {agree['false_free_beyond_margin']} "
         "false free beyond margin")
     ops = bench_jax_ops(task, batches, ceil, key, log)
+    result["tasks"][name] = {
+        "nbody": int(task.model.nbody), "nq": task.n, "tool_sites": len(task.tool_sites),
+        "ngeom": int(task.model.ngeom), "self_pairs": task.collision.num_self_pairs,
+        "work": {op: work(task, op) for op in ("fk", "fk_jac", "project", "collision", "ik")},
+        "ops": ops, "mujoco_c": c, "accuracy": acc, "ik_reachable": None,
+        "collision_vs_mujoco": agree}
+    save()
     reach = ik_reachable(task, jax.random.fold_in(key, 11),
                          IK_REACH_POSES[platform if not args.quick else "quick"],
                          repair_iters=IK_REPAIR_ITERS)
     log(f"  {name:18s} ik on {reach['poses']} reachable poses, {reach['restarts']} restarts: "
         + (f"{reach['success_fraction']:.1%} solved" if reach["poses"] else "no valid q found"))
-    result["tasks"][name] = {
-        "nbody": int(task.model.nbody), "nq": task.n, "tool_sites": len(task.tool_sites),
-        "ngeom": int(task.model.ngeom), "self_pairs": task.collision.num_self_pairs,
-        "work": {op: work(task, op) for op in ("fk", "fk_jac", "project", "collision", "ik")},
-        "ops": ops, "mujoco_c": c, "accuracy": acc, "ik_reachable": reach,
-        "collision_vs_mujoco": agree}
+    result["tasks"][name]["ik_reachable"] = reach
+    save()
   if args.dataset_time:
     try:
       result["dataset"] = dataset_time(platform, args.dataset_samples, log)
     except Exception as e:  # pylint: disable=broad-except
       result["dataset_error"] = f"{type(e).__name__}: {e}"[:500]
       log(f"  dataset: {result['dataset_error']}")
-  result["targets"] = targets(result, platform)
-  result["total_s"] = time.perf_counter() - t_start
-  result["environment"] = env
-  md = markdown(result)
-  print(md)
-  if not args.no_write:
-    stem = f"kinematics_{platform}" + ("_quick" if args.quick else "") + args.tag
-    for path in write_results(stem, result, md):
-      print("wrote", path)
-
+  print(save(complete=True))
 
 if __name__ == "__main__":
   main()
