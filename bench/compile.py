@@ -40,7 +40,6 @@ import argparse
 import collections
 import contextlib
 import fcntl
-import json
 import os
 import pathlib
 import re
@@ -50,6 +49,8 @@ import tempfile
 import time
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "bench"))
+import children  # noqa: E402  (bench/children.py: the child RESULT line)
 BACKEND_COMPILE = "/jax/core/compile/backend_compile_duration"
 VARIANTS = {
     "cpu": {"default": "", "O0": "--xla_backend_optimization_level=0"},
@@ -215,12 +216,12 @@ def _collect(name: str, proc: subprocess.Popen) -> dict:
   """-> the child's RESULT, or {"failed": why} (a flag that crashes XLA costs its own row,
   not the other variants' results)."""
   text, _ = proc.communicate()
-  lines = [ln for ln in text.splitlines() if ln.startswith("RESULT ")]
-  if proc.returncode != 0 or not lines:
-    why = f"exit {proc.returncode}" + ("" if lines else ", no result")
+  result = children.parse(text)
+  if proc.returncode != 0 or result is None:
+    why = f"exit {proc.returncode}" + ("" if result is not None else ", no result")
     print(f"[compile] {name}: failed ({why}); its error is above", flush=True)
     return {"failed": why}
-  return json.loads(lines[-1][len("RESULT "):])
+  return result
 
 
 def markdown(result: dict) -> str:
@@ -295,7 +296,7 @@ def main(argv=None) -> int:
   if args.batch < 1 or args.iters < 1 or args.parallel < 1:
     p.error("--batch, --iters and --parallel must be >= 1")
   if args.child:
-    print("RESULT " + json.dumps(_child(args)), flush=True)
+    children.emit(_child(args))
     return 0
   spec = args.variants
   if spec is None:  # the platform, without initialising a backend in this process

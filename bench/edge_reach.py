@@ -21,7 +21,6 @@ the command.
 from __future__ import annotations
 
 import argparse
-import json
 import pathlib
 import statistics
 import subprocess
@@ -30,6 +29,8 @@ import tempfile
 import time
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "bench"))
+import children  # noqa: E402  (bench/children.py: the child RESULT line)
 
 
 def _child(task: str, reach: float, repeats: int) -> dict:
@@ -117,7 +118,7 @@ def main(argv=None) -> int:
   p.add_argument("--child", type=float, default=None, help=argparse.SUPPRESS)
   args = p.parse_args(argv)
   if args.child is not None:
-    print("RESULT " + json.dumps(_child(args.task, args.child, args.repeats)), flush=True)
+    children.emit(_child(args.task, args.child, args.repeats))
     return 0
   try:
     reaches = [float(x) for x in args.reach.split(",") if x.strip()]
@@ -131,11 +132,11 @@ def main(argv=None) -> int:
       cmd = [sys.executable, __file__, "--child", str(reach), "--task", args.task,
              "--repeats", str(args.repeats)]
       proc = subprocess.run(cmd, stdout=subprocess.PIPE, text=True, check=False)
-      lines = [ln for ln in proc.stdout.splitlines() if ln.startswith("RESULT ")]
-      if proc.returncode != 0 or not lines:
+      child = children.parse(proc.stdout)
+      if proc.returncode != 0 or child is None:
         raise SystemExit(f"edge_reach: reach {reach} failed (exit {proc.returncode}); "
                          "its error is above")
-      r = {"reach": reach, **json.loads(lines[-1][len("RESULT "):])}
+      r = {"reach": reach, **child}
       print(f"[edge_reach] round {k}, reach {reach:g} ({r['chunk']} points): "
             f"{statistics.median(r['ms_per_tick']):.2f} ms / tick", flush=True)
       runs.append(r)

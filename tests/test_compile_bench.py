@@ -89,6 +89,16 @@ def test_failed_child_becomes_a_row(capsys):
   assert compile_bench._collect("default", Proc()) == {"setup_s": 1.0}
 
 
+def test_child_result_line_round_trip(capsys):
+  import children  # noqa: E402 (bench/ is on the path above)
+  children.emit({"ms": [1.5, 2.0], "device": "cpu: cpu"})
+  children.emit({"ms": [3.0]})
+  out = "[child] compiling\n" + capsys.readouterr().out + "[child] done\n"
+  assert children.parse(out) == {"ms": [3.0]}  # the last RESULT line, logging around it
+  assert children.parse("[child] crashed before its result\n") is None
+  assert children.parse("") is None
+
+
 def test_edge_reach_summary_pools_rounds_and_compares_searches():
   import edge_reach  # noqa: E402 (bench/ is on the path above)
 
