@@ -5,8 +5,10 @@
 
 Before a query's clock starts, ``cbirrt.plan`` compiles its programs (initialisation,
 the search loop, shortcutting, densification): about 3.5 minutes on the 2-core CPU and
-5 minutes on an H200 (``results/gpu_h200``: 312 s of set-up before a single query),
-which is most of a short benchmark run. For each variant (a set of ``XLA_FLAGS``) this
+5 minutes on an H200 (``results/gpu_h200``: 312 s of set-up before a single query) until
+session 34 halved the programs; since then about 2 minutes on the CPU
+(``results/compile_cpu.md``) and 61 s on an H100 (``results/gpu_h100/compile``). That is
+most of a short benchmark run. For each variant (a set of ``XLA_FLAGS``) this
 runs one child process, with the persistent compilation cache off, that
 
 1. prepares the first ``--batch`` Joint-Space queries of the task's packaged scenes (as
