@@ -22,9 +22,10 @@ fi
 export PYTHONUNBUFFERED=1 TF_CPP_MIN_LOG_LEVEL=2
 # JAX's persistent compilation cache: the planner's programs took about 5 minutes to compile on
 # an H200 before session 34 halved them; on an H100 in session 36, 44 s for the benchmark's batch
-# of 300 and 61 s for one query (results/gpu_h100). The cache goes back as $OUT/jax_cache.tgz (when under 15 MiB); unpacked into .jaxcache/
-# (ignored, carried) it is loaded by the next call, where a machine with the same GPU model,
-# jax and code skips those compilations (another GPU model just misses). JAX_CACHE=0: off.
+# of 300 and 61 s for one query (results/gpu_h100). The cache goes back as $OUT/jax_cache.tgz
+# (when under 15 MiB); unpacked into .jaxcache/ (ignored, carried) it is loaded by the next call,
+# where a machine with the same GPU model, jax and code skips those compilations (another GPU
+# model just misses: session 36's H200 call recompiled the H100's programs). JAX_CACHE=0: off.
 if [ "${JAX_CACHE:-1}" = 1 ]; then
   mkdir -p /tmp/jaxcache
   [ -d .jaxcache ] && cp -rn .jaxcache/. /tmp/jaxcache/ && echo "jax cache: $(ls /tmp/jaxcache | wc -l) entries carried in"
