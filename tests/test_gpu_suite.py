@@ -1,0 +1,79 @@
+"""bench/gpu_suite.sh's orchestration, dry: python3 and nvidia-smi are stand-ins on PATH that log
+their arguments, so what is checked is which commands the stages run, in which order, with which
+model directories, and that a misspelt stage stops the call before anything runs (a GPU call is
+scarce; a shell mistake should cost a test, not a machine)."""
+import os
+import pathlib
+import shutil
+import subprocess
+import tarfile
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+
+_PYTHON = """#!/bin/bash
+echo "$*" >> "$CALLS"
+if [[ "$*" == *"-m jaxconn.train"* ]]; then  # a training run leaves its bundle
+  w=$(echo "$*" | sed 's/.*--workdir \\([^ ]*\\).*/\\1/'); mkdir -p "$w"; echo m > "$w/model.bundle"
+fi
+exit 0
+"""
+
+
+def _suite(tmp_path, stages, **env):
+  repo = tmp_path / "repo"  # a bare copy: no .whl/, no results to pack
+  (repo / "bench").mkdir(parents=True, exist_ok=True)
+  shutil.copy(ROOT / "bench" / "gpu_suite.sh", repo / "bench")
+  shim = tmp_path / "bin"
+  shim.mkdir(exist_ok=True)
+  (shim / "python3").write_text(_PYTHON)
+  (shim / "nvidia-smi").write_text("#!/bin/bash\necho 'name, memory.total'\necho 'Fake, 1 MiB'\n")
+  for f in shim.iterdir():
+    f.chmod(0o755)
+  calls = tmp_path / "calls.txt"
+  calls.write_text("")
+  full = dict(os.environ, PATH=f"{shim}:{os.environ['PATH']}", CALLS=str(calls), JAX_CACHE="0",
+              OUT=str(tmp_path / "out"), OUTDIR=str(tmp_path / "outdir"),
+              RUNS=str(tmp_path / "runs"), **env)
+  proc = subprocess.run(["bash", str(repo / "bench" / "gpu_suite.sh"), stages], env=full,
+                        capture_output=True, text=True, timeout=60, check=False)
+  text = calls.read_text()
+  if text:  # every run checks the stages' imports first
+    assert text.startswith("-c ") and "cannot import" in text
+  return proc, [c for c in text.splitlines() if c.startswith("-m ")]
+
+
+def test_paper_stages_run_task_by_task(tmp_path):
+  runs = tmp_path / "runs"
+  (runs / "triple_paper").mkdir(parents=True)
+  (runs / "triple_paper" / "model.bundle").write_text("carried in")
+  proc, cmds = _suite(tmp_path, "paper,paper_plan", PAPER_TASKS="fixed_orientation triple")
+  assert proc.returncode == 0, proc.stderr
+  bench = "-m jaxconn.bench --out results/gpu_paper --time-limit 100 --checkpoint {} --task {}"
+  assert cmds == [
+      f"-m jaxconn.train --config fixed_orientation.py --workdir {runs}/fixed_orientation_paper "
+      "--config.data.chunk_size=65536",
+      bench.format(runs / "fixed_orientation_paper", "fixed_orientation"),
+      bench.format(runs / "triple_paper", "triple"),  # its model exists: not trained again
+  ]
+  assert "=== plan_paper_triple rc=0" in proc.stdout
+  with tarfile.open(tmp_path / "out" / "gpu_suite.tgz") as tar:
+    names = tar.getnames()
+  assert "./train_paper_fixed_orientation.log" in names and "./plan_paper_triple.log" in names
+  assert "./models/fixed_orientation_paper/model.bundle" in names
+
+
+def test_default_paper_stage_trains_dual_fixed_only(tmp_path):
+  proc, cmds = _suite(tmp_path, "paper")
+  assert proc.returncode == 0, proc.stderr
+  assert cmds == [f"-m jaxconn.train --config dual_fixed.py --workdir {tmp_path}/runs/"
+                  "dual_fixed_paper --config.data.chunk_size=65536"]
+
+
+@pytest.mark.parametrize("stages", ["paper,paper_plna", "lane"])
+def test_unknown_stage_stops_before_anything_runs(tmp_path, stages):
+  proc, cmds = _suite(tmp_path, stages)
+  assert proc.returncode == 2
+  assert "unknown stage" in proc.stderr and "paper_plan" in proc.stderr
+  assert cmds == [] and not (tmp_path / "calls.txt").read_text()
