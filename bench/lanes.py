@@ -12,7 +12,10 @@ default) needs no trained model. Each K's benchmark records go to
 ``<out>/lanes_<K>/`` (resumable, checkable like any benchmark record); the
 summary (per K: solved, mean / median / max planning time of the solved
 queries, the speed-up of the mean over lanes=1 on the queries both solved, the
-paper's time and a tenth of it) to ``<out>/lanes.json`` and ``lanes.md``.
+paper's time and a tenth of it) to ``<out>/lanes.json`` and ``lanes.md``, rewritten after
+every K (marked partial until the last), so a run stopped by a time limit keeps its summary.
+``--summary-only`` rebuilds that summary from the records under ``<out>`` (also partial ones,
+e.g. a K cut mid-way) without planning anything.
 
 The limit: a search of one query is a chain of small dependent kernels (one
 constrained step per tick), so a GPU runs it far below its throughput and K
@@ -75,13 +78,18 @@ def summarize(records: dict[int, dict], task: str, strategy: str) -> dict:
           "target_s": paper[0] / 10, "rows": rows}
 
 
-def markdown(summary: dict, env: dict, command: str, compile_s: float) -> str:
+def markdown(summary: dict, env: dict, command: str, compile_s: float | None) -> str:
+  compiled = ("not recorded (summary rebuilt from the records)" if compile_s is None
+              else f"{compile_s:.0f} s")
   lines = [f"# One query alone vs lanes: {summary['task']}, {summary['strategy']}",
            "", f"`{command}`", "",
            f"Device {env['device']}, jax {env['jax']}, mujoco {env['mujoco']}, commit "
            f"{env['git_commit']}. Programs of every K compiled side by side first: "
-           f"{compile_s:.0f} s. Paper (CBiRRT, {summary['strategy']}): "
-           f"{summary['paper_mean_s']:.2f} s mean; a tenth: {summary['target_s']:.2f} s.", "",
+           f"{compiled}. Paper (CBiRRT, {summary['strategy']}): "
+           f"{summary['paper_mean_s']:.2f} s mean; a tenth: {summary['target_s']:.2f} s.", ""]
+  if summary.get("partial"):
+    lines += [f"**Partial**: {summary['partial']}.", ""]
+  lines += [
            "Steps of the winner: the steps of the lane that solved the query, one per tick, "
            "the chain of dependent steps a device runs whatever the lanes beside it; where a "
            "tick of K lanes costs what a tick of one does (a GPU below its throughput), the "
@@ -114,6 +122,8 @@ def main(argv=None) -> int:
   p.add_argument("--time-limit", type=bench.positive(float), default=100.0)
   p.add_argument("--checkpoint", default="runs/{task}", help="feature strategy's model")
   p.add_argument("--out", default=None, help="default results/lanes_<platform>")
+  p.add_argument("--summary-only", action="store_true",
+                 help="rebuild lanes.json / lanes.md from the records under --out; plan nothing")
   args = p.parse_args(argv)
   try:
     lanes = sorted({int(k) for k in args.lanes.split(",") if k})
@@ -122,6 +132,21 @@ def main(argv=None) -> int:
   if not lanes or lanes[0] < 1:
     p.error(f"--lanes: need integers >= 1, got {args.lanes!r}")
   out = pathlib.Path(args.out or ROOT / "results" / f"lanes_{jax.default_backend()}")
+  command = "python bench/lanes.py " + " ".join(sys.argv[1:] if argv is None else argv)
+  if args.summary_only:
+    records = {}
+    for k in lanes:
+      recs = bench.read_task_records(out / f"lanes_{k}", args.task, strategies=(args.strategy,),
+                                     missing_ok=True)
+      if args.strategy in recs:
+        records[k] = recs[args.strategy]
+    if not records:
+      raise SystemExit(f"lanes: no {args.strategy} records of {args.task} under "
+                       f"{out}/lanes_<K> for K in {lanes}; give the --out of the run")
+    env = next(iter(records.values()))["environment"]
+    write_summary(records, args, lanes, out, env,
+                  f"{command}  # from the records of: {env.get('command', '?')}", None)
+    return 0
   compile_s = [0.0]
 
   def plan_fn(fns, cfg, starts, goals, params, lower, upper, keys, **kw):
@@ -144,14 +169,24 @@ def main(argv=None) -> int:
                          checkpoint=args.checkpoint, batch_queries=1, lanes=k,
                          plan_fn=plan_fn, progress=False, check=args.scenes)
     records[k] = rec[args.strategy]
-  summary = summarize(records, args.task, args.strategy)
-  env = bench.environment()
-  command = "python bench/lanes.py " + " ".join(sys.argv[1:] if argv is None else argv)
-  summary.update(environment=env, command=command, compile_s=compile_s[0])
-  text = markdown(summary, env, command, compile_s[0])
-  write_results("lanes", summary, text, out=out)
+    text = write_summary(records, args, lanes, out, bench.environment(), command, compile_s[0])
   print(text)
   return 0
+
+
+def write_summary(records: dict[int, dict], args, lanes: list[int], out: pathlib.Path,
+                  env: dict, command: str, compile_s: float | None) -> str:
+  """Writes <out>/lanes.json and lanes.md for the K's in ``records`` (partial: a K of ``lanes``
+  without its record, or a record with fewer than ``--scenes`` queries); -> the Markdown."""
+  summary = summarize(records, args.task, args.strategy)
+  short = [f"K={k} has {len(records[k]['queries'])} of {args.scenes} queries"
+           for k in lanes if k in records and len(records[k]["queries"]) < args.scenes]
+  short += [f"K={k} not run" for k in lanes if k not in records]
+  summary.update(environment=env, command=command, compile_s=compile_s,
+                 partial="; ".join(short) or None)
+  text = markdown(summary, env, command, compile_s)
+  write_results("lanes", summary, text, out=out)
+  return text
 
 
 if __name__ == "__main__":

@@ -1,4 +1,5 @@
 """bench/lanes.py's summary on hand-written benchmark records."""
+import json
 import pathlib
 import sys
 
@@ -52,3 +53,44 @@ def test_nothing_solved_and_bad_lanes(capsys):
     with pytest.raises(SystemExit):
       lanes.main(["--lanes", bad])
     assert "--lanes" in capsys.readouterr().err
+
+
+_ENV = {"device": "gpu: Fake x1", "jax": "0", "mujoco": "0", "git_commit": "abc",
+        "command": "bench/lanes.py --task dual_fixed --lanes 1,8"}
+
+
+def test_summary_written_after_every_k(monkeypatch, tmp_path):
+  """A run stopped during its second K keeps the first K's summary, marked partial."""
+  ran = []
+
+  def run_task(task, *, lanes, out, **kw):
+    ran.append(lanes)
+    if lanes == 8:
+      raise RuntimeError("stage limit")  # the device call's timeout, as seen from here
+    return {"joint": _rec({0: 4.0, 1: 8.0})}
+  monkeypatch.setattr(lanes.bench, "run_task", run_task)
+  monkeypatch.setattr(lanes.bench, "environment", lambda: dict(_ENV))
+  with pytest.raises(RuntimeError):
+    lanes.main(["--scenes", "2", "--lanes", "1,8", "--out", str(tmp_path)])
+  assert ran == [1, 8]
+  summary = json.loads((tmp_path / "lanes.json").read_text())
+  assert [r["lanes"] for r in summary["rows"]] == [1] and summary["partial"] == "K=8 not run"
+  assert "**Partial**: K=8 not run." in (tmp_path / "lanes.md").read_text()
+
+
+def test_summary_only_from_partial_records(tmp_path, capsys):
+  for k, times in ((1, {0: 4.0, 1: 8.0, 2: 6.0}), (8, {0: 1.0, 1: 2.0})):  # K=8 cut after 2
+    rec = dict(_rec(times), format=lanes.bench.FORMAT, environment=_ENV)
+    path = tmp_path / f"lanes_{k}" / "dual_fixed" / "cbirrt_joint.json"
+    path.parent.mkdir(parents=True)
+    path.write_text(json.dumps(rec))
+  assert lanes.main(["--scenes", "3", "--lanes", "1,8", "--out", str(tmp_path),
+                     "--summary-only"]) == 0
+  summary = json.loads((tmp_path / "lanes.json").read_text())
+  eight = summary["rows"][1]
+  assert (eight["solved"], eight["queries"], eight["speedup_vs_1"]) == (2, 2, 4.0)  # 6.0 / 1.5
+  assert summary["partial"] == "K=8 has 2 of 3 queries" and summary["compile_s"] is None
+  text = (tmp_path / "lanes.md").read_text()
+  assert "Device gpu: Fake x1" in text and "from the records of: bench/lanes.py" in text
+  with pytest.raises(SystemExit, match="no joint records"):
+    lanes.main(["--lanes", "1", "--out", str(tmp_path / "empty"), "--summary-only"])
