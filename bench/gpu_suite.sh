@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The GPU benchmark suite in one call (device machine: Python 3.12, CUDA jax, no network).
 #
-#   bash bench/gpu_suite.sh [STAGES]   STAGES: comma list of kin,train,query,dual_data,ik,kin_all,paper,paper_plan,models,plan,latent,lanes,compile,allpairs
+#   bash bench/gpu_suite.sh [STAGES]   STAGES: comma list of kin,train,query,dual_data,ik,kin_all,paper,paper_plan,models,plan,latent,lanes,compile,allpairs,compaction
 #
 # Installs the wheels carried in .whl/ (mujoco, mujoco-mjx, umap-learn, ...; see README),
 # runs the benchmarks, and packs results/*gpu*, the logs and the models into one archive,
@@ -12,7 +12,7 @@
 set -uo pipefail
 cd "$(dirname "$0")/.."
 STAGES="${1:-kin,train,query,kin_all}"
-KNOWN=kin,train,query,dual_data,ik,kin_all,paper,paper_plan,models,plan,latent,lanes,compile,allpairs
+KNOWN=kin,train,query,dual_data,ik,kin_all,paper,paper_plan,models,plan,latent,lanes,compile,allpairs,compaction
 for s in ${STAGES//,/ }; do  # a misspelt stage would otherwise run nothing and waste the call
   [[ ",$KNOWN," == *",$s,"* ]] || { echo "gpu_suite: unknown stage '$s' (stages: $KNOWN)" >&2; exit 2; }
 done
@@ -148,6 +148,12 @@ fi
 # for about 5 min on an H200 host before session 34 halved the programs)
 [[ ",$STAGES," == *",compile,"* ]] && run compile "${COMPILE_S:-480}" \
   python3 bench/compile.py --task dual_fixed --parallel 4 --out results/gpu_compile ${COMPILE_ARGS:-}
+# compaction: a batch of 100 dual_fixed queries whose rows all stop after 10 iterations but one
+# (a Random query that times out alone), at the full width, compacted, and that row alone
+# (bench/compaction.py; no model needed)
+[[ ",$STAGES," == *",compaction,"* ]] && run compaction "${COMPACTION_S:-480}" \
+  python3 bench/compaction.py --task dual_fixed --strategy random --batch 100 --long-row 4 \
+  --long 2000 --out results/gpu_compaction ${COMPACTION_ARGS:-}
 # allpairs: every start x goal pair of 100 dual_fixed scenes (models from the models stage)
 [[ ",$STAGES," == *",allpairs,"* ]] && run allpairs "${ALLPAIRS_S:-540}" \
   python3 -m jaxconn.allpairs --task dual_fixed --scenes 100 --time-limit 10 --max-candidates 8 \

@@ -37,7 +37,10 @@ running late in a batch each gets a larger share. Path post-processing
 batch. ``--lanes K`` runs K independent searches of every query side by side
 (``cbirrt.plan(lanes=K)``, recorded in the settings): the query's time is its
 first lane's, for the latency of one query on a device that one search leaves
-idle (on a CPU, K lanes cost K times the work).
+idle (on a CPU, K lanes cost K times the work). As a batch's queries finish, the
+search goes on in a narrower batch of the ones still running (``cbirrt.plan``'s
+compaction, every ``--compact-every`` ticks, compiled with the clock paused: it
+changes the time, not the result, of the queries left).
 
 Outputs under ``--out`` (default results/):
 
@@ -60,7 +63,8 @@ waypoints (the path file relative to the out dir, or null; ``load_path`` reads i
 before session 14 stored plain .npy), obstacles
 [[centre, half], ...], scene_xml (relative), batch {queries, elapsed_s,
 postprocess_s, capacity (tree slots at the end), grow_s, setup_s (before the clock:
-transfers, initialisation, compilation)}, check (null or a ``PathChecker`` report)}; with
+transfers, initialisation, compilation), widths (the batch widths the search ran at),
+compact_s (compaction and its compilation, clock paused)}, check (null or a ``PathChecker`` report)}; with
 ``--lanes K`` > 1 also winner_steps (the steps of the lane that solved it; ``iterations`` and
 ``steps`` sum the K lanes). Records are
 rewritten atomically after every batch; finished scenes are skipped when the
@@ -538,7 +542,7 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
              progress: bool = True,
              planner_overrides: dict | None = None, scenes_path: str | None = None,
              plan_fn: Callable | None = None, latent: dict | None = None,
-             lanes: int = 1, log=print) -> dict[str, dict]:
+             lanes: int = 1, compact_every: int | None = None, log=print) -> dict[str, dict]:
   """Runs (or resumes) one task's queries; -> {strategy: record}.
 
   ``scenes`` overrides ``load_scenes(task_name, scenes_path)``;
@@ -551,7 +555,8 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
   overrides ``LATENT_DEFAULTS`` (the latent planner's chart settings).
   ``lanes`` > 1: K independent searches per query, the first to solve it wins
   (``cbirrt.plan(lanes=K)``; recorded in the settings, so records of another K
-  are not resumed into).
+  are not resumed into). ``compact_every``: ``cbirrt.plan``'s compaction period in
+  ticks (None: its default; 0: off; timing only, not recorded in the settings).
   """
   if planner not in PLANNERS:
     raise ValueError(f"unknown planner {planner!r}; use one of {PLANNERS}")
@@ -660,18 +665,25 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
         + (" (compiling first)" if not planned else ""))
     res = plan_fn(fns, cfg, starts, goals, bparams, task.lower, task.upper, keys,
                   time_limit=float(time_limit), progress=on_progress if progress else None,
-                  **({"lanes": int(lanes)} if lanes > 1 else {}))
+                  **({"lanes": int(lanes)} if lanes > 1 else {}),
+                  **({"compact_every": int(compact_every)} if compact_every is not None else {}))
     bar.n = done0 + len(batch)
     bar.refresh()
     setup_s = float(getattr(res, "setup_s", 0.0))
     if not planned or setup_s > 5.0:  # compilation, mostly
       log(f"[bench] {task_name}: batch of {len(batch)}: set-up {setup_s:.1f} s "
           f"(compilation), search {res.elapsed_s:.1f} s, post-processing {res.postprocess_s:.1f} s")
+    widths = tuple(int(w) for w in getattr(res, "widths", ()))
+    if len(widths) > 1:
+      log(f"[bench] {task_name}: the search narrowed to {' -> '.join(map(str, widths))} rows "
+          f"as queries finished ({float(res.compact_s):.1f} s compacting and compiling, "
+          f"clock paused)")
     info = {"queries": len(batch), "elapsed_s": float(res.elapsed_s),
             "postprocess_s": float(res.postprocess_s),
             "capacity": int(getattr(res, "capacity", cfg.capacity)),
             "grow_s": float(getattr(res, "grow_s", 0.0)),
-            "setup_s": setup_s}
+            "setup_s": setup_s, "widths": list(widths),
+            "compact_s": float(getattr(res, "compact_s", 0.0))}
     for b, q in enumerate(batch):
       _store(records[q.strategy], q, task_name, scenes, xml[q.scene], out,
              (res, b, info), smask[row[q.scene]].sum(), gmask[row[q.scene]].sum(),
@@ -1087,6 +1099,10 @@ def main(argv: Sequence[str] | None = None) -> int:
                  help="independent searches per query, run side by side; the first to "
                       "solve it wins (OR parallelism for the latency of one query on a GPU; "
                       "on a CPU K lanes cost K times the work)")
+  p.add_argument("--compact-every", type=int, default=None,
+                 help="ticks between the points where a batch's search moves its running "
+                      "queries into a narrower batch (default: cbirrt.COMPACT_EVERY, 32; 0: "
+                      "keep the full width; changes timing only)")
   p.add_argument("--tables-only", action="store_true", help="only rewrite the tables")
   p.add_argument("--no-progress", action="store_true")
   args = p.parse_args(argv)
@@ -1095,6 +1111,8 @@ def main(argv: Sequence[str] | None = None) -> int:
   strategies = _csv(args.strategy, STRATEGIES, "strategy")
   if args.batch_scenes and args.batch_queries:
     p.error("give --batch-scenes or --batch-queries, not both")
+  if args.compact_every is not None and args.compact_every < 0:
+    p.error(f"--compact-every must be >= 0 (ticks; 0: no compaction), got {args.compact_every}")
   if args.planner not in PLANNERS:
     raise SystemExit(f"jaxconn.bench: unknown planner {args.planner!r}; valid: "
                      f"{', '.join(PLANNERS)}")
@@ -1109,6 +1127,7 @@ def main(argv: Sequence[str] | None = None) -> int:
                  capacity=args.capacity, max_capacity=args.max_capacity,
                  progress=not args.no_progress,
                  scenes_path=args.scenes_path, lanes=args.lanes,
+                 compact_every=args.compact_every,
                  latent={"step": args.latent_step, "jump_prob": args.jump_prob,
                          "sample_scale": args.latent_sample_scale})
       except BenchError as e:

@@ -123,7 +123,8 @@ def test_cli_rejects_unknown_names():
     (["--time-limit", "soon"], "--time-limit: 'soon' is not a number"),
     (["--scenes", "-1"], "--scenes: must be a finite number > 0, got '-1'"),
     (["--scenes", "2.5"], "--scenes: '2.5' is not an integer"),
-    (["--lanes", "0"], "--lanes: must be a finite number > 0, got '0'")])
+    (["--lanes", "0"], "--lanes: must be a finite number > 0, got '0'"),
+    (["--compact-every", "-1"], "--compact-every must be >= 0")])
 def test_cli_rejects_bad_numbers(capsys, args, match):
   with pytest.raises(SystemExit) as e:
     bench.main(args)
@@ -385,6 +386,31 @@ def test_lanes_reach_the_planner_and_the_settings(tmp_path, fo_scenes):
     bench.run_task("fixed_orientation", out=tmp_path / "k4", lanes=2, **kw)
   with pytest.raises(ValueError, match="lanes"):
     bench.run_task("fixed_orientation", out=tmp_path / "k0", lanes=0, **kw)
+
+
+def test_compaction_reaches_the_planner_and_the_record(tmp_path, fo_scenes):
+  """compact_every reaches the planner only when given (None: cbirrt's default), stays out
+  of the settings (a timing option: records resume across it), and the widths the search
+  ran at and the compaction time land in each query's batch info and the log."""
+  seen = []
+
+  def fake_plan(fns, cfg, starts, goals, params, lower, upper, keys, **kw):
+    seen.append(kw.get("compact_every"))
+    res = fake_result(starts, goals, np.ones(len(starts), bool), fail=0)
+    return dataclasses.replace(res, widths=(len(starts), 1), compact_s=2.5)
+
+  kw = dict(strategies=("joint",), time_limit=1.0, scenes=fo_scenes, check=0,
+            progress=False, plan_fn=fake_plan)
+  logs = []
+  bench.run_task("fixed_orientation", out=tmp_path, num_scenes=1, compact_every=0,
+                 log=logs.append, **kw)
+  bench.run_task("fixed_orientation", out=tmp_path, num_scenes=2, log=logs.append, **kw)
+  assert seen == [0, None]
+  rec = json.loads(bench.record_path(tmp_path, "fixed_orientation", "cbirrt", "joint").read_text())
+  assert "compact_every" not in json.dumps(rec["settings"])
+  assert [q["batch"]["widths"] for q in rec["queries"].values()] == [[1, 1], [1, 1]]
+  assert [q["batch"]["compact_s"] for q in rec["queries"].values()] == [2.5, 2.5]
+  assert any("narrowed to 1 -> 1 rows" in line and "2.5 s compacting" in line for line in logs)
 
 
 def test_resuming_other_strategies_needs_no_model(tmp_path, fo_scenes, bundle_dir):

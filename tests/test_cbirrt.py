@@ -342,6 +342,46 @@ def test_tree_growth_changes_nothing_but_fullness():
     np.testing.assert_array_equal(a, b)
 
 
+def test_compaction_changes_nothing_but_the_width():
+  # Eight problems, two impossible (gap 0, run to the budget): after the easy ones
+  # are solved the search goes on in a narrower batch. Every result equals the
+  # run that keeps the full width (compact_every=0), bit for bit, also with the
+  # trees growing in the narrow batch (the full batch grows to match when the rows
+  # go back) and with lanes (lanes retired across a compacted batch).
+  gaps, budget = [0.3, 0.0, 0.3, 0.3, 0.2, 0.3, 0.0, 0.2], 400
+  # (256 slots: the easy problems fit, the impossible ones outgrow them after the
+  # compaction, so the narrow batch grows and the full one must follow.)
+  grow = dataclasses.replace(CFG, capacity=256, max_capacity=1024)
+  for cfg, lanes in ((CFG, 1), (grow, 1), (CFG, 2)):
+    _, _, ref = plan_sphere(gaps, cfg=cfg, max_iters=budget, compact_every=0, lanes=lanes)
+    _, _, res = plan_sphere(gaps, cfg=cfg, max_iters=budget, compact_every=16, lanes=lanes,
+                            compact_min_width=8)
+    assert ref.widths == (len(gaps) * lanes,) and ref.compact_s == 0
+    assert len(res.widths) >= 2 and res.widths[0] == len(gaps) * lanes, res.widths
+    assert all(w * cbirrt._COMPACT_SHRINK <= v for v, w in zip(res.widths, res.widths[1:]))
+    assert res.compact_s > 0
+    assert not ref.success[[1, 6]].any() and ref.success[[0, 2, 3, 4, 5, 7]].all(), ref.status
+    # (With lanes, a query's other lanes stop at the end of the chunk its winner was
+    # seen in, so its summed iterations and steps depend on the chunking: the
+    # winner's result does not.)
+    same = ("status", "tree_sizes", "winner_steps") + (("iterations", "steps") if lanes == 1 else ())
+    for name in same:
+      np.testing.assert_array_equal(getattr(res, name), getattr(ref, name), err_msg=name)
+    assert res.capacity == ref.capacity
+    for a, b in zip(res.paths, ref.paths):
+      np.testing.assert_array_equal(a, b)
+  assert res.capacity == CFG.capacity
+  _, _, grown = plan_sphere(gaps, cfg=grow, max_iters=budget, compact_every=16,
+                            compact_min_width=8)
+  assert grown.widths == (8, 2) and grown.capacity == 1024 and grown.grow_s > 0
+  assert grown.tree_sizes.max() > grow.capacity - grow.capacity // 8  # grew when narrow
+  # The default minimum width (16) leaves a batch of 8 alone.
+  _, _, wide = plan_sphere(gaps, cfg=grow, max_iters=budget, compact_every=16)
+  assert wide.widths == (8,) and wide.compact_s == 0
+  with pytest.raises(ValueError, match="compact_every"):
+    plan_sphere(gaps, compact_every=-1)
+
+
 def test_post_width_keeps_the_compiled_width_while_paths_fit():
   # Compiled at 2 x 100 slots; one shortcut round adds at most 63 waypoints.
   compiled = (None, dataclasses.replace(CFG, capacity=100, shortcut_iters=1), 0)

@@ -77,3 +77,11 @@ def test_unknown_stage_stops_before_anything_runs(tmp_path, stages):
   assert proc.returncode == 2
   assert "unknown stage" in proc.stderr and "paper_plan" in proc.stderr
   assert cmds == [] and not (tmp_path / "calls.txt").read_text()
+
+
+def test_compaction_stage_runs_its_benchmark(tmp_path):
+  proc, _ = _suite(tmp_path, "compaction")
+  assert proc.returncode == 0, proc.stderr
+  calls = [c for c in (tmp_path / "calls.txt").read_text().splitlines() if c.startswith("bench/")]
+  assert calls == ["bench/compaction.py --task dual_fixed --strategy random --batch 100 "
+                       "--long-row 4 --long 2000 --out results/gpu_compaction"]

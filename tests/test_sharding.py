@@ -59,6 +59,19 @@ def _compute() -> dict[str, np.ndarray]:
                     lanes=3)
   out.update(lanes_status=res.status, lanes_tree_sizes=res.tree_sizes,
              lanes_paths=res.padded_paths())
+  # Compaction: 16 problems, 2 closed corridors; once the open ones are solved the search
+  # narrows (to 2 rows on one device, 4 on four: a multiple of the device count).
+  many = np.array([0.3, 0.0, 0.3, 0.3, 0.25, 0.3, 0.3, 0.3, 0.3, 0.0, 0.3, 0.3, 0.25, 0.3,
+                   0.3, 0.3], np.float32)
+  starts, goals, _ = toy.sphere_batch(len(many), gap=0.0)
+  scene = toy.SphereScene(half_height=jnp.full((len(many),), 0.2), gap=jnp.asarray(many),
+                          margin=jnp.full((len(many),), 0.01))
+  res = cbirrt.plan(toy.SPHERE, cbirrt.CBiRRTConfig(capacity=256, shortcut_iters=3),
+                    starts, goals, scene, -lim, lim, jax.random.key(1), max_iters=300,
+                    compact_every=16)
+  out.update(compact_status=res.status, compact_iterations=res.iterations,
+             compact_tree_sizes=res.tree_sizes, compact_paths=res.padded_paths(),
+             compact_widths=np.asarray(res.widths))
 
   # Training: 3 data-parallel steps of a tiny model, batch 16.
   rng = np.random.default_rng(0)
@@ -141,8 +154,13 @@ def test_planner_bitwise(results):
   assert (single["lanes_status"] == 1).sum() >= (single["plan_status"] == 1).sum()
   for key in ("plan_status", "plan_iterations", "plan_steps",
               "plan_tree_sizes", "plan_paths", "lanes_status", "lanes_tree_sizes",
-              "lanes_paths"):
+              "lanes_paths", "compact_status", "compact_iterations", "compact_tree_sizes",
+              "compact_paths"):
     np.testing.assert_array_equal(sharded[key], single[key], err_msg=key)
+  assert (single["compact_status"] != 1).sum() == 2  # the closed corridors
+  for widths in (single["compact_widths"], sharded["compact_widths"]):
+    assert widths[0] == 16 and len(widths) >= 2, widths  # it narrowed
+  assert all(w % NUM_DEVICES == 0 for w in sharded["compact_widths"])  # whole shards
 
 
 def test_train_step_close(results):

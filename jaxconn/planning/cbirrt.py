@@ -72,6 +72,19 @@ paths are cut to the initial width whenever the longest one still fits it with
 the shortcut's headroom (``_post_width``), which a grown tree's path almost
 always does.
 
+Compaction: a batch's tick costs as much as its widest work (masked rows still
+compute, and every while loop runs to its slowest row), so a batch whose queries
+have mostly finished would go on paying for all of them. At every
+``compact_every``-th tick (a fixed tick count, so the points do not depend on the
+wall clock) the host gathers the still-searching rows into a narrower batch
+(the next power of two, a multiple of the device count) when that is at most a
+``_COMPACT_SHRINK``-th of the current width and the current width is at least
+``compact_min_width`` (16), compiles the search for it with the
+clock paused (``PlanResult.compact_s``) and scatters the rows back into the full
+batch for post-processing. Like growth, it changes no result (the per-row
+arithmetic does not depend on the batch width; the tests require bit-identical
+results on the toys); ``PlanResult.widths`` lists the widths the search ran at.
+
 Between consecutive returned waypoints (both on the manifold within
 ``residual_tol`` and valid, at most ``edge_resolution`` apart) the straight
 segment deviates from the manifold by O(curvature * resolution^2) (about
@@ -114,6 +127,16 @@ _DENSIFY_CHUNK = 256  # edges per densification call (one compiled shape)
 # Panda task on a 2-core CPU), so grow in few large steps; empty slots cost
 # memory only (the nearest-node search reads the filled ones).
 _GROWTH = 8
+# Compaction: only to a width at most this fraction of the current one (each new width
+# compiles the search once: about 30 s on a 2-core CPU or an H100 for a Panda task).
+_COMPACT_SHRINK = 4
+# Ticks between compaction points (``plan``'s default): on a GPU a tick of a large batch
+# takes about a millisecond, so chunks (about 50 ms) are cut to this length; on a CPU a
+# chunk is a tick or a few and the points are seconds apart.
+COMPACT_EVERY = 32
+# The narrowest batch that compacts (``plan``'s default): on a GPU rows of a small batch
+# are nearly free, and on a CPU the tail of a small batch rarely outlasts the compilation.
+COMPACT_MIN_WIDTH = 16
 # Solved problems shortcut per call (one compiled shape; padding rows are
 # disabled but still evaluated, and on the CPU every row costs its share).
 _SHORTCUT_LANES = {"cpu": 8}
@@ -260,6 +283,8 @@ class PlanResult:
   # sums all lanes). A search takes one step per tick, so this is the length of the chain of
   # dependent steps a device runs for the query, whatever the lanes beside it.
   winner_steps: np.ndarray | None = None
+  widths: tuple[int, ...] = ()  # batch widths the search ran at (compaction; rows incl. lanes)
+  compact_s: float = 0.0        # wall time spent compacting and compiling for it (clock paused)
 
   @property
   def path_len(self) -> np.ndarray:
@@ -943,11 +968,12 @@ def _set_status(state: PlanState, mask: jax.Array, value: jax.Array) -> PlanStat
 
 
 def _supersede(state: PlanState, status: np.ndarray, mask: np.ndarray,
-               mesh) -> tuple[PlanState, np.ndarray]:
-  """Marks rows ``mask`` SUPERSEDED on the device and in the host copy ``status``."""
+               mesh, gather: np.ndarray | None = None) -> tuple[PlanState, np.ndarray]:
+  """Marks rows ``mask`` SUPERSEDED on the device and in the host copy ``status``
+  (full-batch rows; ``gather``: the full-batch row of each row of a compacted state)."""
   if not mask.any():
     return state, status
-  dev_mask, _ = sharding.shard_batch(jnp.asarray(mask), mesh)
+  dev_mask, _ = sharding.shard_batch(jnp.asarray(mask if gather is None else mask[gather]), mesh)
   state, _ = sharding.shard_batch(
       _set_status(state, dev_mask, jnp.int32(Status.SUPERSEDED)), mesh)
   status = np.where(mask, Status.SUPERSEDED, status)
@@ -955,17 +981,52 @@ def _supersede(state: PlanState, status: np.ndarray, mask: np.ndarray,
 
 
 def _retire_lanes(state: PlanState, status: np.ndarray, num: int, lanes: int,
-                  mesh) -> tuple[PlanState, np.ndarray]:
+                  mesh, gather: np.ndarray | None = None) -> tuple[PlanState, np.ndarray]:
   """Stops the still-searching lanes of every query that a lane has solved."""
   owner = _row_query(len(status), num, lanes)
   solved = np.zeros(num // lanes, bool)
   np.logical_or.at(solved, owner[:num], status[:num] == Status.SOLVED)
-  return _supersede(state, status, solved[owner] & (status == Status.TIMEOUT), mesh)
+  return _supersede(state, status, solved[owner] & (status == Status.TIMEOUT), mesh, gather)
 
 
 @jax.jit
 def _take_rows(state: PlanState, rows: jax.Array) -> PlanState:
   return jax.tree.map(lambda x: x[rows], state)
+
+# ------------------------------------------------------------- compaction ---
+
+
+@jax.jit
+def _put_rows(full: PlanState, rows: jax.Array, part: PlanState) -> PlanState:
+  """full (W, ...) with its rows ``rows`` (w,) set to part (w, ...); rows >= W are dropped."""
+  return jax.tree.map(lambda f, p: f.at[rows].set(p, mode="drop"), full, part)
+
+
+def _compact_width(running: int, devices: int) -> int:
+  """-> the batch width for ``running`` rows: a power of two per device, times the devices."""
+  per = -(-running // devices)
+  return devices * (1 << (per - 1).bit_length())
+
+
+def _put_back(full: PlanState, part: PlanState, gather: np.ndarray, real: int) -> PlanState:
+  """The full batch with rows gather[:real] replaced by part's first ``real`` rows (the
+  rest of part repeats its last row), the full batch's trees grown to part's capacity."""
+  capacity = part.trees.nodes.shape[2]
+  if full.trees.nodes.shape[2] < capacity:
+    full = _grow(full, capacity)
+  rows = np.where(np.arange(len(gather)) < real, gather, np.iinfo(np.int32).max)
+  return _put_rows(full, jnp.asarray(rows, jnp.int32), part)
+
+
+def _compact(state: PlanState, full: PlanState | None, gather: np.ndarray | None,
+             real: int, running: np.ndarray, width: int, mesh
+             ) -> tuple[PlanState, PlanState, np.ndarray]:
+  """-> (state of the full-batch rows ``running`` in a batch of ``width`` rows, the full
+  batch, gather): the rows of ``state`` written back into the full batch first."""
+  full = state if full is None else _put_back(full, state, gather, real)
+  gather = np.concatenate([running, np.full(width - len(running), running[-1])])
+  narrow, _ = sharding.shard_batch(_take_rows(full, jnp.asarray(gather, jnp.int32)), mesh)
+  return narrow, full, gather
 
 
 def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
@@ -974,7 +1035,9 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
          max_iters: int | np.ndarray | None = None, params_axes: Any = 0,
          target_chunk_s: float = 0.05,
          progress: Callable[[Progress], None] | None = None,
-         mesh: jax.sharding.Mesh | None = None, lanes: int = 1) -> PlanResult:
+         mesh: jax.sharding.Mesh | None = None, lanes: int = 1,
+         compact_every: int = COMPACT_EVERY,
+         compact_min_width: int = COMPACT_MIN_WIDTH) -> PlanResult:
   """starts (B, n), goals (B, n), params (B, ...), lower (n,), upper (n,), key -> PlanResult.
 
   Args:
@@ -1006,6 +1069,10 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
       search with the problem's key; ``max_iters`` is per lane. The result
       stays per problem: the winning lane's status, time, tree sizes and path,
       iterations and steps summed over the lanes.
+    compact_every: ticks between compaction points (see the module docstring;
+      0: the search keeps the full batch width to the end).
+    compact_min_width: a batch (rows, lanes included) narrower than this is not
+      compacted.
 
   Returns:
     A ``PlanResult``: per problem success, status, time, iterations, tree
@@ -1027,6 +1094,10 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
   budget = jnp.broadcast_to(jnp.asarray(budget, jnp.int32), (num,))
   if isinstance(lanes, bool) or not isinstance(lanes, (int, np.integer)) or lanes < 1:
     raise ValueError(f"lanes must be an integer >= 1 (searches per problem), got {lanes!r}")
+  if (isinstance(compact_every, bool) or not isinstance(compact_every, (int, np.integer))
+      or compact_every < 0):
+    raise ValueError(f"compact_every must be an integer >= 0 (ticks between compaction "
+                     f"points; 0: never compact), got {compact_every!r}")
   lanes, queries = int(lanes), num
   if lanes > 1:
     rows = np.repeat(np.arange(num), lanes)  # each query's row K times, in place
@@ -1068,41 +1139,77 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
     for f in warm:
       f.result()  # re-raises a failed compilation here
   compiled = static  # the post-processing programs' config (growth replaces static)
-  status, sizes = sharding.to_host((state.status, state.trees.size))
+  status, iterations, sizes = (np.array(x) for x in sharding.to_host(
+      (state.status, state.iteration, state.trees.size)))
   time_s = np.full(num + pad, np.nan)
   ticks, sec_per_tick = cfg.steps_per_chunk, None
   start_time = time.perf_counter()
   setup_s = start_time - entry_time
-  elapsed, grow_s = 0.0, 0.0
+  elapsed, grow_s, compact_s = 0.0, 0.0, 0.0
+  # Host arrays (status, iterations, sizes, time_s) index the full batch. While the search
+  # runs compacted, ``full`` holds the full batch (its finished rows), ``gather`` (w,) the
+  # full-batch row of each row of ``state`` (padding repeats the last) and ``real`` how
+  # many rows are not padding; ``run_params`` / ``run_budget`` are gathered the same way.
+  full, gather, real = None, None, 0
+  run_params, run_budget = params, budget
+  widths, tick = [num + pad], 0
   while (status == Status.TIMEOUT).any() and elapsed < time_limit:
     if sec_per_tick is not None:  # size the chunk to the target and the limit
       left = max(time_limit - elapsed, 0.0)
       ticks = int(np.clip(min(target_chunk_s, left) / sec_per_tick, 1, 1 << 16))
+    if compact_every and tick and tick % compact_every == 0:
+      running = np.flatnonzero(status == Status.TIMEOUT)
+      width = _compact_width(len(running), mesh.size)
+      if width * _COMPACT_SHRINK <= widths[-1] and widths[-1] >= compact_min_width:
+        compact_start = time.perf_counter()
+        state, full, gather = _compact(state, full, gather, real, running, width, mesh)
+        real = len(running)
+        rows = jnp.asarray(gather, jnp.int32)
+        run_params = jax.tree.map(
+            lambda ax, sub: sub if ax is None else sharding.shard_batch(sub, mesh)[0],
+            params_axes, _take(params, rows, params_axes), is_leaf=lambda x: x is None)
+        run_budget, _ = sharding.shard_batch(budget[rows], mesh)
+        state = _advance(*static, state, run_params, lower, upper, run_budget, 0, mesh)
+        jax.block_until_ready(state)  # compiled for the new width
+        widths.append(width)
+        compact_s += time.perf_counter() - compact_start
+        start_time += time.perf_counter() - compact_start  # the clock was paused
     if static[1].capacity < cfg.capacity_ceiling:  # growing: never let a tree fill
       largest = int(sizes[status == Status.TIMEOUT].max())  # finished ones stay put
       grow_start = time.perf_counter()
       state, static = _maybe_grow(state, static, cfg.capacity_ceiling, largest, mesh,
-                                  params, lower, upper, budget)
+                                  run_params, lower, upper, run_budget)
       grow_s += time.perf_counter() - grow_start
       start_time += time.perf_counter() - grow_start  # the clock was paused
       if static[1].capacity < cfg.capacity_ceiling:
         ticks = min(ticks, static[1].capacity - largest)
+    if compact_every:  # chunks end on the compaction points (whatever the clock says)
+      ticks = min(ticks, compact_every - tick % compact_every)
     chunk_start = time.perf_counter()
-    state = _advance(*static, state, params, lower, upper, budget, ticks, mesh)
-    status, iterations, sizes = sharding.to_host(
+    state = _advance(*static, state, run_params, lower, upper, run_budget, ticks, mesh)
+    tick += ticks
+    now_status, now_iterations, now_sizes = sharding.to_host(
         (state.status, state.iteration, state.trees.size))
+    if gather is None:
+      status, iterations, sizes = (np.array(x) for x in (now_status, now_iterations, now_sizes))
+    else:  # the rows searched: gather[:real]
+      mine = gather[:real]
+      status[mine], iterations[mine] = now_status[:real], now_iterations[:real]
+      sizes[mine] = now_sizes[:real]
     now = time.perf_counter()
     sec_per_tick = (now - chunk_start) / ticks
     elapsed = now - start_time
     time_s[(status == Status.SOLVED) & np.isnan(time_s)] = elapsed
     if lanes > 1:  # a solved query's other lanes stop
-      state, status = _retire_lanes(state, np.asarray(status), num, lanes, mesh)
+      state, status = _retire_lanes(state, status, num, lanes, mesh, gather)
     if progress is not None:
       if lanes == 1:
         progress(Progress(elapsed, status[:num], iterations[:num]))
       else:
         progress(Progress(elapsed, _query_status(status[:num], lanes),
                           iterations[:num].reshape(-1, lanes).sum(1)))
+  if full is not None:  # the searched rows back into the full batch
+    state, _ = sharding.shard_batch(_put_back(full, state, gather, real), mesh)
 
   post_start = time.perf_counter()
   iterations, steps, tree_sizes = sharding.unpad(sharding.to_host(
@@ -1132,4 +1239,4 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
       paths=paths, path_length=lengths, elapsed_s=elapsed,
       postprocess_s=time.perf_counter() - post_start,
       capacity=static[1].capacity, grow_s=grow_s, setup_s=setup_s, lanes=lanes,
-      winner_steps=winner_steps)
+      winner_steps=winner_steps, widths=tuple(widths), compact_s=compact_s)

@@ -1,0 +1,1 @@
+../../../cpu_df50k_100s/per_query/scenes_xml/dual_fixed_4.xml

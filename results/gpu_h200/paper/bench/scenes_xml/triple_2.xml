@@ -1,0 +1,1 @@
+../../../../cpu_dual_triple_100s/per_query/scenes_xml/triple_2.xml
