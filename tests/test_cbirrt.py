@@ -380,6 +380,8 @@ def test_compaction_changes_nothing_but_the_width():
   assert wide.widths == (8,) and wide.compact_s == 0
   with pytest.raises(ValueError, match="compact_every"):
     plan_sphere(gaps, compact_every=-1)
+  with pytest.raises(ValueError, match="compact_min_width"):
+    plan_sphere(gaps, compact_min_width=None)
 
 
 def test_post_width_keeps_the_compiled_width_while_paths_fit():

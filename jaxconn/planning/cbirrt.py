@@ -1094,10 +1094,12 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
   budget = jnp.broadcast_to(jnp.asarray(budget, jnp.int32), (num,))
   if isinstance(lanes, bool) or not isinstance(lanes, (int, np.integer)) or lanes < 1:
     raise ValueError(f"lanes must be an integer >= 1 (searches per problem), got {lanes!r}")
-  if (isinstance(compact_every, bool) or not isinstance(compact_every, (int, np.integer))
-      or compact_every < 0):
-    raise ValueError(f"compact_every must be an integer >= 0 (ticks between compaction "
-                     f"points; 0: never compact), got {compact_every!r}")
+  for name, value, least in (("compact_every", compact_every, 0),
+                             ("compact_min_width", compact_min_width, 1)):
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < least:
+      raise ValueError(f"{name} must be an integer >= {least} (compact_every: ticks between "
+                       f"compaction points, 0: never compact; compact_min_width: the "
+                       f"narrowest batch that compacts), got {value!r}")
   lanes, queries = int(lanes), num
   if lanes > 1:
     rows = np.repeat(np.arange(num), lanes)  # each query's row K times, in place
