@@ -29,12 +29,12 @@ import tempfile
 import time
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
+sys.path[:0] = [str(ROOT), str(ROOT / "bench")]  # jaxconn from this checkout; bench/train.py
 
 
 def run(args) -> dict:
   import jax
   import numpy as np
-  sys.path[:0] = [str(ROOT), str(ROOT / "bench")]
   from jaxconn import bench
   from jaxconn.planning import cbirrt
   out = {}
@@ -152,7 +152,6 @@ def main(argv=None) -> int:
   args = p.parse_args(argv)
   if args.markdown_only:
     import json
-    sys.path[:0] = [str(ROOT), str(ROOT / "bench")]
     from train import atomic_write
     path = pathlib.Path(args.markdown_only)
     text = markdown(json.loads(path.read_text()))
@@ -163,7 +162,6 @@ def main(argv=None) -> int:
   if args.batch < 2 or args.long < 1 or args.short < 1 or args.every < 1:
     p.error("need --batch >= 2 and --long, --short, --every >= 1")
   result = run(args)
-  sys.path[:0] = [str(ROOT), str(ROOT / "bench")]
   from jaxconn import bench
   from train import write_results
   result.update(task=args.task, strategy=args.strategy, long_row=args.long_row, long=args.long, short=args.short,

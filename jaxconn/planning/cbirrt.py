@@ -696,6 +696,14 @@ def _steer_batch(fns: ConstrainedFns, cfg: CBiRRTConfig, params_axes: Any,
 # -------------------------------------------------------- jitted programs ---
 
 
+def _place_params(params: Any, params_axes: Any, mesh) -> Any:
+  """params on ``mesh``: batched leaves (axis 0) sharded, shared ones (None) replicated."""
+  return jax.tree.map(
+      lambda ax, sub: sharding.replicate(sub, mesh) if ax is None else
+      sharding.shard_batch(sub, mesh)[0],
+      params_axes, params, is_leaf=lambda x: x is None)
+
+
 def _take(params: Any, idx: jax.Array, params_axes: Any) -> Any:
   """Rows idx of the batched leaves of params (leaves with axis None are shared)."""
   return jax.tree.map(
@@ -1110,10 +1118,7 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
   mesh = sharding.batch_mesh() if mesh is None else mesh
   (starts, goals, keys, budget), pad = sharding.shard_batch(
       (starts, goals, keys, budget), mesh)
-  params = jax.tree.map(
-      lambda ax, sub: sharding.replicate(sub, mesh) if ax is None else
-      sharding.shard_batch(sub, mesh)[0],
-      params_axes, params, is_leaf=lambda x: x is None)
+  params = _place_params(params, params_axes, mesh)
   lower, upper = sharding.replicate((lower, upper), mesh)
 
   # Compile every program before the clock starts: the post-processing ones on worker
@@ -1167,9 +1172,7 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
         state, full, gather = _compact(state, full, gather, real, running, width, mesh)
         real = len(running)
         rows = jnp.asarray(gather, jnp.int32)
-        run_params = jax.tree.map(
-            lambda ax, sub: sub if ax is None else sharding.shard_batch(sub, mesh)[0],
-            params_axes, _take(params, rows, params_axes), is_leaf=lambda x: x is None)
+        run_params = _place_params(_take(params, rows, params_axes), params_axes, mesh)
         run_budget, _ = sharding.shard_batch(budget[rows], mesh)
         state = _advance(*static, state, run_params, lower, upper, run_budget, 0, mesh)
         jax.block_until_ready(state)  # compiled for the new width
