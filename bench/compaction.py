@@ -38,6 +38,10 @@ def run(args) -> dict:
   from jaxconn import bench
   from jaxconn.planning import cbirrt
   out = {}
+  t_start = time.perf_counter()
+
+  def say(msg):  # progress on stderr: the runs below take minutes on a GPU, and this is a long job
+    print(f"[compaction {time.perf_counter() - t_start:7.1f} s] {msg}", file=sys.stderr, flush=True)
 
   def probe(fns, cfg, starts, goals, params, lower, upper, keys, **kw):
     cfg = dataclasses.replace(cfg, shortcut_iters=0)  # the search is what is measured
@@ -47,17 +51,22 @@ def run(args) -> dict:
                        f"of {num}")
     budget = np.full(num, args.short, np.int32)
     budget[args.long_row] = args.long
+    say(f"compiling the batch of {num} ...")
     t0 = time.perf_counter()
     cbirrt.plan(fns, cfg, starts, goals, params, lower, upper, keys, max_iters=0)
     out["setup_s"] = time.perf_counter() - t0
     runs = {}
     for name, every in (("full", 0), ("compacted", args.every)):
+      say(f"{name}: row {args.long_row} to {args.long} iterations, the others to {args.short} ...")
       res = cbirrt.plan(fns, cfg, starts, goals, params, lower, upper, keys,
                         time_limit=args.time_limit, max_iters=budget, compact_every=every,
                         compact_min_width=2)  # (the default, 16, would leave a batch of 8)
       runs[name] = res
+      say(f"{name}: search {float(res.elapsed_s):.1f} s, widths {list(map(int, res.widths))}, "
+          f"compaction compile {float(res.compact_s):.1f} s")
     one = slice(args.long_row, args.long_row + 1)
     take = lambda x: jax.tree.map(lambda a: a[one], x)
+    say("alone: compiling the batch of one ...")
     t0 = time.perf_counter()
     cbirrt.plan(fns, cfg, starts[one], goals[one], take(params), lower, upper, keys[one],
                 max_iters=0)  # compiles the batch of one (compaction may have already)
@@ -65,6 +74,7 @@ def run(args) -> dict:
     runs["alone"] = cbirrt.plan(fns, cfg, starts[one], goals[one], take(params), lower, upper,
                                 keys[one], time_limit=args.time_limit,
                                 max_iters=budget[one], compact_every=0)
+    say(f"alone: search {float(runs['alone'].elapsed_s):.1f} s")
     row = {"full": args.long_row, "compacted": args.long_row, "alone": 0}
     for name, res in runs.items():
       r = row[name]
@@ -87,6 +97,7 @@ def run(args) -> dict:
     out["batch"] = num
     return comp
 
+  say(f"{args.task}: preparing the first {args.batch} scenes' {args.strategy} queries ...")
   with tempfile.TemporaryDirectory() as tmp:
     bench.run_task(args.task, strategies=(args.strategy,), num_scenes=args.batch,
                    time_limit=args.time_limit, out=tmp, batch_queries=args.batch,
@@ -125,7 +136,10 @@ def markdown(result: dict) -> str:
       f"the rest at width {result['compacted']['widths'][-1]}). Same results with and without compaction (status, "
       f"iterations, steps, paths of every row): {'yes' if result['same_results'] else 'NO'}; "
       f"the long row alone ran the same search: "
-      f"{'yes' if result['same_long_row_alone'] else 'no'}.",
+      f"{'yes' if result['same_long_row_alone'] else 'no'}"
+      + ("." if result["same_results"] and result["same_long_row_alone"] else
+         " (programs compiled for different widths round differently here, and the searches "
+         "then diverge: compare the rows' step counts, not their paths)."),
       f"Set-up (compilation) of the batch: {result['setup_s']:.1f} s, of the batch of one: "
       f"{result['setup_alone_s']:.1f} s"
       + (" (compaction had compiled width 1 already)." if 1 in result["compacted"]["widths"]

@@ -150,10 +150,11 @@ fi
   python3 bench/compile.py --task dual_fixed --parallel 4 --out results/gpu_compile ${COMPILE_ARGS:-}
 # compaction: a batch of 100 dual_fixed queries whose rows all stop after 10 iterations but one
 # (a Random query that times out alone), at the full width, compacted, and that row alone
-# (bench/compaction.py; no model needed)
+# (bench/compaction.py; no model needed). On an H200 it takes about 6 min with a cold jax
+# cache (the batch of 100 compiles 65 s, the three narrower widths 129 s), 3 min with a warm one.
 [[ ",$STAGES," == *",compaction,"* ]] && run compaction "${COMPACTION_S:-480}" \
   python3 bench/compaction.py --task dual_fixed --strategy random --batch 100 --long-row 4 \
-  --long 2000 --out results/gpu_compaction ${COMPACTION_ARGS:-}
+  --long 1000 --out results/gpu_compaction ${COMPACTION_ARGS:-}
 # allpairs: every start x goal pair of 100 dual_fixed scenes (models from the models stage)
 [[ ",$STAGES," == *",allpairs,"* ]] && run allpairs "${ALLPAIRS_S:-540}" \
   python3 -m jaxconn.allpairs --task dual_fixed --scenes 100 --time-limit 10 --max-candidates 8 \

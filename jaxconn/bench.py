@@ -556,7 +556,8 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
   ``lanes`` > 1: K independent searches per query, the first to solve it wins
   (``cbirrt.plan(lanes=K)``; recorded in the settings, so records of another K
   are not resumed into). ``compact_every``: ``cbirrt.plan``'s compaction period in
-  ticks (None: its default; 0: off; timing only, not recorded in the settings).
+  ticks (None: its default, 32 on a CPU and off on a GPU; 0: off; not recorded in the
+  settings: on a CPU it changes timing only).
   """
   if planner not in PLANNERS:
     raise ValueError(f"unknown planner {planner!r}; use one of {PLANNERS}")
@@ -1101,8 +1102,9 @@ def main(argv: Sequence[str] | None = None) -> int:
                       "on a CPU K lanes cost K times the work)")
   p.add_argument("--compact-every", type=int, default=None,
                  help="ticks between the points where a batch's search moves its running "
-                      "queries into a narrower batch (default: cbirrt.COMPACT_EVERY, 32; 0: "
-                      "keep the full width; changes timing only)")
+                      "queries into a narrower batch (default: 32 on a CPU, where it changes "
+                      "timing only; 0, off, on a GPU, where it buys little and a narrower "
+                      "batch may round differently; 0: keep the full width)")
   p.add_argument("--tables-only", action="store_true", help="only rewrite the tables")
   p.add_argument("--no-progress", action="store_true")
   args = p.parse_args(argv)

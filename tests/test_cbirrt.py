@@ -6,6 +6,7 @@ margin) in closed form and shares no code with the planner.
 
 import dataclasses
 import time
+import types
 
 import jax
 import jax.numpy as jnp
@@ -382,6 +383,18 @@ def test_compaction_changes_nothing_but_the_width():
     plan_sphere(gaps, compact_every=-1)
   with pytest.raises(ValueError, match="compact_min_width"):
     plan_sphere(gaps, compact_min_width=None)
+
+
+def test_compaction_is_on_by_default_on_cpus_only():
+  # The default period follows the mesh's platform: compaction pays on a CPU (3.1x for the
+  # tail of a batch of 8, results/cpu_compaction) and not on a GPU (1.24x on an H200).
+  from jaxconn import sharding
+  assert cbirrt.default_compact_every(sharding.batch_mesh()) == cbirrt.COMPACT_EVERY == 32
+  fake = lambda *platforms: types.SimpleNamespace(
+      devices=np.array([types.SimpleNamespace(platform=p) for p in platforms]))
+  assert cbirrt.default_compact_every(fake("cpu", "cpu")) == 32
+  assert cbirrt.default_compact_every(fake("gpu")) == 0
+  assert cbirrt.default_compact_every(fake("cpu", "gpu")) == 0
 
 
 def test_post_width_keeps_the_compiled_width_while_paths_fit():

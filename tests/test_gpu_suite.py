@@ -84,4 +84,4 @@ def test_compaction_stage_runs_its_benchmark(tmp_path):
   assert proc.returncode == 0, proc.stderr
   calls = [c for c in (tmp_path / "calls.txt").read_text().splitlines() if c.startswith("bench/")]
   assert calls == ["bench/compaction.py --task dual_fixed --strategy random --batch 100 "
-                       "--long-row 4 --long 2000 --out results/gpu_compaction"]
+                       "--long-row 4 --long 1000 --out results/gpu_compaction"]

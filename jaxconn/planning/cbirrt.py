@@ -81,9 +81,16 @@ wall clock) the host gathers the still-searching rows into a narrower batch
 ``_COMPACT_SHRINK``-th of the current width and the current width is at least
 ``compact_min_width`` (16), compiles the search for it with the
 clock paused (``PlanResult.compact_s``) and scatters the rows back into the full
-batch for post-processing. Like growth, it changes no result (the per-row
-arithmetic does not depend on the batch width; the tests require bit-identical
-results on the toys); ``PlanResult.widths`` lists the widths the search ran at.
+batch for post-processing; ``PlanResult.widths`` lists the widths the search ran at.
+On a CPU it changes no result, like growth (XLA:CPU's per-row arithmetic does not
+depend on the batch width; the tests require bit-identical results). On a GPU a
+program compiled for another width may round differently (different kernels), and
+a search that rounds differently diverges: an H200 gave the same query 20,648
+extend steps in 1,000 iterations at width 100 and 21,796 alone. There it is off by
+default: its tick is bound by latency, not width (the same H200: 1,000 iterations
+of one query took 34.5 s at width 100, 27.9 s compacted to width 1, 27.4 s alone;
+results/gpu_h200/compaction), so it buys at most ~1.3x for a compile of ~45 s per
+width, while on a 2-core CPU it bought 3.1x (results/cpu_compaction).
 
 Between consecutive returned waypoints (both on the manifold within
 ``residual_tol`` and valid, at most ``edge_resolution`` apart) the straight
@@ -130,13 +137,19 @@ _GROWTH = 8
 # Compaction: only to a width at most this fraction of the current one (each new width
 # compiles the search once: about 30 s on a 2-core CPU or an H100 for a Panda task).
 _COMPACT_SHRINK = 4
-# Ticks between compaction points (``plan``'s default): on a GPU a tick of a large batch
-# takes about a millisecond, so chunks (about 50 ms) are cut to this length; on a CPU a
-# chunk is a tick or a few and the points are seconds apart.
+# Ticks between compaction points (``plan``'s default on a CPU, where a chunk is a tick or
+# a few and the points are seconds apart; off elsewhere: ``default_compact_every``).
 COMPACT_EVERY = 32
-# The narrowest batch that compacts (``plan``'s default): on a GPU rows of a small batch
-# are nearly free, and on a CPU the tail of a small batch rarely outlasts the compilation.
+# The narrowest batch that compacts (``plan``'s default): the tail of a small batch rarely
+# outlasts the compilation of a narrower one.
 COMPACT_MIN_WIDTH = 16
+
+
+def default_compact_every(mesh: jax.sharding.Mesh) -> int:
+  """``plan``'s compaction period for a batch on ``mesh``: ``COMPACT_EVERY`` where its
+  devices are CPUs, 0 (never) on accelerators (see the module docstring)."""
+  platforms = {d.platform for d in np.asarray(mesh.devices).flat}
+  return COMPACT_EVERY if platforms == {"cpu"} else 0
 # Solved problems shortcut per call (one compiled shape; padding rows are
 # disabled but still evaluated, and on the CPU every row costs its share).
 _SHORTCUT_LANES = {"cpu": 8}
@@ -1044,7 +1057,7 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
          target_chunk_s: float = 0.05,
          progress: Callable[[Progress], None] | None = None,
          mesh: jax.sharding.Mesh | None = None, lanes: int = 1,
-         compact_every: int = COMPACT_EVERY,
+         compact_every: int | None = None,
          compact_min_width: int = COMPACT_MIN_WIDTH) -> PlanResult:
   """starts (B, n), goals (B, n), params (B, ...), lower (n,), upper (n,), key -> PlanResult.
 
@@ -1078,7 +1091,8 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
       stays per problem: the winning lane's status, time, tree sizes and path,
       iterations and steps summed over the lanes.
     compact_every: ticks between compaction points (see the module docstring;
-      0: the search keeps the full batch width to the end).
+      0: the search keeps the full batch width to the end; None:
+      ``default_compact_every(mesh)``, 32 on CPUs and 0 on GPUs).
     compact_min_width: a batch (rows, lanes included) narrower than this is not
       compacted.
 
@@ -1102,7 +1116,7 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
   budget = jnp.broadcast_to(jnp.asarray(budget, jnp.int32), (num,))
   if isinstance(lanes, bool) or not isinstance(lanes, (int, np.integer)) or lanes < 1:
     raise ValueError(f"lanes must be an integer >= 1 (searches per problem), got {lanes!r}")
-  for name, value, least in (("compact_every", compact_every, 0),
+  for name, value, least in (("compact_every", 0 if compact_every is None else compact_every, 0),
                              ("compact_min_width", compact_min_width, 1)):
     if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < least:
       raise ValueError(f"{name} must be an integer >= {least} (compact_every: ticks between "
@@ -1116,6 +1130,8 @@ def plan(fns: ConstrainedFns, cfg: CBiRRTConfig, starts: jax.Array,
     keys, num = _lane_keys(keys, lanes), num * lanes
   static = (fns, cfg, params_axes)
   mesh = sharding.batch_mesh() if mesh is None else mesh
+  if compact_every is None:
+    compact_every = default_compact_every(mesh)
   (starts, goals, keys, budget), pad = sharding.shard_batch(
       (starts, goals, keys, budget), mesh)
   params = _place_params(params, params_axes, mesh)
