@@ -25,6 +25,9 @@ else
   export PYTHONPATH="$PWD"
 fi
 export PYTHONUNBUFFERED=1 TF_CPP_MIN_LOG_LEVEL=2
+# Progress bars redraw at most every 10 s (tqdm >= 4.66 reads this): at tqdm's default 0.1 s
+# one batch of 300 wrote 235 KB of redrawn bars into its log (session 38).
+export TQDM_MININTERVAL="${TQDM_MININTERVAL:-10}"
 # JAX's persistent compilation cache: the planner's programs took about 5 minutes to compile on
 # an H200 before session 34 halved them; on an H100 in session 36, 44 s for the benchmark's batch
 # of 300 and 61 s for one query (results/gpu_h100). The cache goes back as $OUT/jax_cache.tgz
@@ -160,4 +163,8 @@ fi
   python3 -m jaxconn.allpairs --task dual_fixed --scenes 100 --time-limit 10 --max-candidates 8 \
   --checkpoint "$RUNS/{task}" --out results/gpu_allpairs --no-progress ${ALLPAIRS_ARGS:-}
 pack
-ls -laR "$OUTDIR" | head -80
+# A short summary, not a listing: the device returns only the last 12,000 characters of the
+# output, which a recursive listing filled (session 38), and `ls | head` under pipefail made
+# the suite's status 141 (SIGPIPE) after stages that had all passed.
+echo "packed into $FINAL/gpu_suite.tgz: $(find "$OUTDIR" -type f | wc -l) files," \
+  "$(du -sh "$OUTDIR" | cut -f1); top level: $(ls "$OUTDIR" | tr '\n' ' ')"

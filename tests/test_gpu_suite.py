@@ -58,6 +58,7 @@ def test_paper_stages_run_task_by_task(tmp_path):
       bench.format(runs / "triple_paper", "triple"),  # its model exists: not trained again
   ]
   assert "=== plan_paper_triple rc=0" in proc.stdout
+  assert proc.stdout.splitlines()[-1].startswith(f"packed into {tmp_path / 'out'}/gpu_suite.tgz: ")
   with tarfile.open(tmp_path / "out" / "gpu_suite.tgz") as tar:
     names = tar.getnames()
   assert "./train_paper_fixed_orientation.log" in names and "./plan_paper_triple.log" in names
