@@ -1,0 +1,59 @@
+"""Plan one packaged scene's query of one strategy alone with a long limit (investigation).
+
+    python long_pair.py TASK STRATEGY SCENE LIMIT_S [--max-capacity N] [--no-obstacles]
+        [--checkpoint RUN]
+
+Runs ``jaxconn.bench.run_task`` up to SCENE, one query per plan call, every earlier scene's
+query with no iterations (so the scenes, pairs and keys are the benchmark's), and plans SCENE's
+query for LIMIT_S seconds; ``--no-obstacles`` switches the scene's random boxes off (the task's
+fixed boxes, e.g. tables, stay). Prints one JSON line: status, iterations, steps, tree sizes.
+"""
+import argparse
+import json
+import math
+import pathlib
+import sys
+import tempfile
+import time
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[3]))  # the checkout
+from jaxconn import bench, tasks  # noqa: E402
+from jaxconn.planning import cbirrt  # noqa: E402
+
+p = argparse.ArgumentParser()
+p.add_argument("task")
+p.add_argument("strategy")
+p.add_argument("scene", type=int)
+p.add_argument("limit", type=float)
+p.add_argument("--max-capacity", type=int, default=1 << 21)
+p.add_argument("--no-obstacles", action="store_true")
+p.add_argument("--checkpoint", default="runs/{task}")
+args = p.parse_args()
+calls, out = [], {}
+
+
+def probe(fns, cfg, starts, goals, params, lower, upper, keys, **kw):
+  calls.append(len(calls))
+  if len(calls) - 1 != args.scene:
+    return cbirrt.plan(fns, cfg, starts, goals, params, lower, upper, keys, max_iters=0,
+                       time_limit=1.0)
+  if args.no_obstacles:  # the last NUM_OBSTACLES boxes are the scene's random ones
+    params = params.replace(active=params.active.at[:, -tasks.NUM_OBSTACLES:].set(False))
+  t = time.time()
+  res = cbirrt.plan(fns, cfg, starts, goals, params, lower, upper, keys, time_limit=args.limit)
+  time_s = float(res.time_s[0])
+  out.update(scene=args.scene, no_obstacles=args.no_obstacles,
+             status=cbirrt.Status(int(res.status[0])).name,
+             iterations=int(res.iterations[0]), steps=int(res.steps[0]),
+             time_s=None if math.isnan(time_s) else time_s, elapsed_s=float(res.elapsed_s),
+             tree_sizes=[int(x) for x in res.tree_sizes[0]], capacity=int(res.capacity),
+             wall_s=time.time() - t)
+  return res
+
+
+with tempfile.TemporaryDirectory() as tmp:
+  bench.run_task(args.task, strategies=(args.strategy,), num_scenes=args.scene + 1,
+                 time_limit=args.limit, out=tmp, batch_queries=1, plan_fn=probe, progress=False,
+                 check=0, checkpoint=args.checkpoint, max_capacity=args.max_capacity,
+                 log=lambda *a, **k: None)
+print(json.dumps(out))
