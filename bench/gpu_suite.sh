@@ -31,13 +31,20 @@ export TQDM_MININTERVAL="${TQDM_MININTERVAL:-10}"
 # JAX's persistent compilation cache: the planner's programs took about 5 minutes to compile on
 # an H200 before session 34 halved them; on an H100 in session 36, 44 s for the benchmark's batch
 # of 300 and 61 s for one query (results/gpu_h100). The cache goes back as $OUT/jax_cache.tgz
-# (when under 15 MiB); unpacked into .jaxcache/ (ignored, carried) it is loaded by the next call,
+# (when under 15 MiB); put into .jaxcache/ (ignored, carried), as is or unpacked, it is loaded by the next call,
 # where a machine with the same GPU model, jax and code skips those compilations (another GPU
 # model just misses: session 36's H200 call recompiled the H100's programs). JAX_CACHE=0: off.
 if [ "${JAX_CACHE:-1}" = 1 ]; then
-  mkdir -p /tmp/jaxcache
-  [ -d .jaxcache ] && cp -rn .jaxcache/. /tmp/jaxcache/ && echo "jax cache: $(ls /tmp/jaxcache | wc -l) entries carried in"
-  export JAX_COMPILATION_CACHE_DIR=/tmp/jaxcache JAX_PERSISTENT_CACHE_MIN_COMPILE_TIME_SECS=1 \
+  CACHE="${JAX_CACHE_DIR:-/tmp/jaxcache}"
+  mkdir -p "$CACHE"
+  # .jaxcache/ holds the entries, or the jax_cache.tgz a call returned (a quarter of the size:
+  # the device carries 64 MiB in all, and an H200 cache of the planner unpacks to ~25 MB).
+  if [ -d .jaxcache ]; then
+    for t in .jaxcache/*.tgz; do [ -f "$t" ] && tar -xzf "$t" -C "$CACHE"; done
+    find .jaxcache -mindepth 1 -maxdepth 1 ! -name '*.tgz' -exec cp -rn {} "$CACHE"/ \;
+    echo "jax cache: $(ls "$CACHE" | wc -l) entries carried in"
+  fi
+  export JAX_COMPILATION_CACHE_DIR="$CACHE" JAX_PERSISTENT_CACHE_MIN_COMPILE_TIME_SECS=1 \
     JAX_PERSISTENT_CACHE_MIN_ENTRY_SIZE_BYTES=0
 fi
 # Every module the stages import, before any stage runs: a wheel missing from .whl/ fails here

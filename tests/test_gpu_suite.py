@@ -33,9 +33,9 @@ def _suite(tmp_path, stages, **env):
     f.chmod(0o755)
   calls = tmp_path / "calls.txt"
   calls.write_text("")
-  full = dict(os.environ, PATH=f"{shim}:{os.environ['PATH']}", CALLS=str(calls), JAX_CACHE="0",
-              OUT=str(tmp_path / "out"), OUTDIR=str(tmp_path / "outdir"),
-              RUNS=str(tmp_path / "runs"), **env)
+  full = dict(os.environ, PATH=f"{shim}:{os.environ['PATH']}", CALLS=str(calls))
+  full.update({"JAX_CACHE": "0", "OUT": str(tmp_path / "out"),
+               "OUTDIR": str(tmp_path / "outdir"), "RUNS": str(tmp_path / "runs"), **env})
   proc = subprocess.run(["bash", str(repo / "bench" / "gpu_suite.sh"), stages], env=full,
                         capture_output=True, text=True, timeout=60, check=False)
   text = calls.read_text()
@@ -86,3 +86,21 @@ def test_compaction_stage_runs_its_benchmark(tmp_path):
   calls = [c for c in (tmp_path / "calls.txt").read_text().splitlines() if c.startswith("bench/")]
   assert calls == ["bench/compaction.py --task dual_fixed --strategy random --batch 100 "
                        "--long-row 4 --long 1000 --out results/gpu_compaction"]
+
+
+def test_jax_cache_is_carried_in_as_entries_or_a_returned_tgz(tmp_path):
+  # A call returns its cache as jax_cache.tgz; the next may carry that tgz in .jaxcache/
+  # beside loose entries: both end up in the cache directory the stages use.
+  src = tmp_path / "entries"
+  src.mkdir()
+  (src / "jit_a-cache").write_text("a")
+  repo = tmp_path / "repo"
+  (repo / ".jaxcache").mkdir(parents=True)
+  with tarfile.open(repo / ".jaxcache" / "jax_cache.tgz", "w:gz") as tar:
+    tar.add(src / "jit_a-cache", arcname="./jit_a-cache")
+  (repo / ".jaxcache" / "jit_b-cache").write_text("b")
+  cache = tmp_path / "jaxcache"
+  proc, _ = _suite(tmp_path, "compaction", JAX_CACHE="1", JAX_CACHE_DIR=str(cache))
+  assert proc.returncode == 0, proc.stderr
+  assert "jax cache: 2 entries carried in" in proc.stdout
+  assert sorted(p.name for p in cache.iterdir()) == ["jit_a-cache", "jit_b-cache"]
