@@ -2,6 +2,7 @@ r"""The all-pairs study: observed connectivity of every start x goal candidate p
 
     python -m jaxconn.allpairs --task fixed_orientation --scenes 10 --time-limit 10 \
         --max-candidates 8 [--checkpoint runs/{task}] [--out results] [--batch-scenes 0]
+        [--scene-ids 12,21,25]
 
 For each scene the start and goal candidates are filtered exactly as
 ``jaxconn.bench`` does (the scene's masks and ``planning.tasks.candidate_ok``:
@@ -241,11 +242,14 @@ def run(task_name: str, *, num_scenes: int = 10, time_limit: float = 10.0,
         out: str | os.PathLike = "results", seed: int = 0, batch_scenes: int = 0,
         max_iters: int | None = None, capacity: int = 8192, shortcut_iters: int = 0,
         bins: int = 10, bin_mode: str = "count", scenes=None,
-        scenes_path: str | None = None, plan_fn: Callable | None = None,
+        scenes_path: str | None = None, scene_ids: Sequence[int] | None = None,
+        plan_fn: Callable | None = None,
         progress: bool = True, command: str | None = None, log=print) -> dict:
   """Runs (or resumes) the study of one task; -> the record (also written under ``out``).
 
-  ``scenes`` overrides ``bench.load_scenes(task_name, scenes_path)``;
+  ``scenes`` overrides ``bench.load_scenes(task_name, scenes_path)``; ``scene_ids``
+  studies those scenes instead of the first ``num_scenes`` (e.g. the ones a benchmark
+  failed);
   ``plan_fn`` overrides ``cbirrt.plan`` (same signature; tests);
   ``shortcut_iters`` is the planner's shortcutting (paths are not used here;
   0 saves the post-processing). ``command`` is recorded as the environment's
@@ -271,6 +275,15 @@ def run(task_name: str, *, num_scenes: int = 10, time_limit: float = 10.0,
   if scenes is None:
     scenes = bench.load_scenes(task_name, scenes_path)
   num = min(int(num_scenes), len(scenes.obstacles))
+  if scene_ids is None:
+    ids, which = list(range(num)), f"the first {num} scenes"
+  else:
+    ids = sorted({int(i) for i in scene_ids})
+    bad = [i for i in ids if not 0 <= i < len(scenes.obstacles)]
+    if not ids or bad:
+      raise AllPairsError(f"scene ids {bad or 'none given'}: the task has scenes 0-"
+                          f"{len(scenes.obstacles) - 1}; pass --scene-ids as a comma list of those")
+    which = f"scenes {ids}"
   cfg = ptasks.planner_config(capacity=capacity, shortcut_iters=shortcut_iters)
   fns = ptasks.task_fns(task)
   settings = {"time_limit": float(time_limit), "max_iters": max_iters,
@@ -286,7 +299,7 @@ def run(task_name: str, *, num_scenes: int = 10, time_limit: float = 10.0,
   sq = np.asarray(scenes.start_q, np.float32)
   gq = np.asarray(scenes.goal_q, np.float32)
 
-  pending = [i for i in range(num) if str(i) not in rec["scenes"]]
+  pending = [i for i in ids if str(i) not in rec["scenes"]]
   if pending:
     params = ptasks.stack_params(
         [ptasks.scene_params(task, np.asarray(scenes.obstacles[i])) for i in pending])
@@ -358,16 +371,16 @@ def run(task_name: str, *, num_scenes: int = 10, time_limit: float = 10.0,
       for s in group:
         rec["scenes"][str(s.scene)] = _entry(s, res, slice(first, first + s.num_pairs), info)
         first += s.num_pairs
-      _finish(rec, fm, bundle, sq, gq, num, seed, bins, bin_mode, env, path)
+      _finish(rec, fm, bundle, sq, gq, ids, seed, bins, bin_mode, env, path)
     bar.close()
-  if not any(e["num_pairs"] for k, e in rec["scenes"].items() if int(k) < num):
-    raise AllPairsError(f"{task_name}: none of the first {num} scenes has a start and a goal "
+  if not any(e["num_pairs"] for k, e in rec["scenes"].items() if int(k) in ids):
+    raise AllPairsError(f"{task_name}: none of {which} has a start and a goal "
                         "candidate that pass the planner's check: nothing to study")
   # The environment is the one of the last planning run (a resume that plans nothing keeps
   # it); the distances and the summary are this run's (``scoring``: which model, commit and
   # command scored the stored connectivity, e.g. a new model on an old matrix).
   rec["scoring"] = env
-  return _finish(rec, fm, bundle, sq, gq, num, seed, bins, bin_mode,
+  return _finish(rec, fm, bundle, sq, gq, ids, seed, bins, bin_mode,
                  rec.get("environment", env), path)
 
 
@@ -387,10 +400,12 @@ def _entry(s: _Scene, res, sl: slice | None, info: dict | None) -> dict:
           "iterations": _matrix(res.iterations[sl].reshape(shape), int)}
 
 
-def _finish(rec, fm, bundle, sq, gq, num, seed, bins, bin_mode, env, path) -> dict:
-  """Distances and top-1 picks per scene, the summary; writes the record."""
+def _finish(rec, fm, bundle, sq, gq, ids, seed, bins, bin_mode, env, path) -> dict:
+  """Distances and top-1 picks per scene (of the scene ids ``ids``), the summary; writes the
+  record."""
+  ids = set(ids)
   entries = [e for k, e in sorted(rec["scenes"].items(), key=lambda kv: int(kv[0]))
-             if e["num_pairs"] and int(k) < num]
+             if e["num_pairs"] and int(k) in ids]
   for e in entries:
     a, b = sq[e["scene"], e["start_index"]], gq[e["scene"], e["goal_index"]]
     e["feature_distance"] = _matrix(fm.distance(a[:, None], b[None]))
@@ -580,6 +595,8 @@ def main(argv: Sequence[str] | None = None) -> int:
                               formatter_class=argparse.RawDescriptionHelpFormatter)
   p.add_argument("--task", required=True, help=f"one of {', '.join(bench.ALL_TASKS)} or a registered task")
   p.add_argument("--scenes", type=int, default=10, help="first N scenes")
+  p.add_argument("--scene-ids", default=None,
+                 help="comma list of scene ids to study instead of the first N (e.g. 12,21,25)")
   p.add_argument("--time-limit", type=float, default=10.0,
                  help="seconds = wall clock of each batched search")
   p.add_argument("--max-iters", type=int, default=None, help="per-pair iteration budget")
@@ -602,12 +619,16 @@ def main(argv: Sequence[str] | None = None) -> int:
   args = p.parse_args(argv)
   argv = sys.argv[1:] if argv is None else list(argv)
   try:
+    ids = None if args.scene_ids is None else [int(i) for i in args.scene_ids.split(",") if i]
+  except ValueError:
+    p.error(f"--scene-ids must be a comma list of integers, got {args.scene_ids!r}")
+  try:
     rec = run(args.task, num_scenes=args.scenes, time_limit=args.time_limit,
               max_candidates=args.max_candidates, checkpoint=args.checkpoint, out=args.out,
               seed=args.seed, batch_scenes=args.batch_scenes, max_iters=args.max_iters,
               capacity=args.capacity, shortcut_iters=args.shortcut_iters, bins=args.bins,
               bin_mode=args.bin_mode, scenes_path=args.scenes_path,
-              progress=not args.no_progress,
+              scene_ids=ids, progress=not args.no_progress,
               command=" ".join(["python -m jaxconn.allpairs"] + argv))
   except (AllPairsError, bench.BenchError) as e:
     raise SystemExit(f"jaxconn.allpairs: {e}") from e

@@ -221,3 +221,23 @@ def test_bad_inputs_are_refused(tmp_path, bundle_dir):
   with pytest.raises(allpairs.AllPairsError, match="none of the first 2 scenes"):
     allpairs.run(TASK, num_scenes=2, checkpoint=str(bundle_dir), scenes=empty,
                  plan_fn=FakePlanner(1.0), **kw)
+
+
+def test_scene_ids_pick_the_scenes_studied(tmp_path, bundle_dir):
+  # --scene-ids studies exactly those scenes (e.g. the ones a benchmark failed), in id order.
+  scenes = scenes_lib.load_scenes(TASK)
+  fake = FakePlanner(1.0)
+  kw = dict(time_limit=2.0, max_candidates=2, checkpoint=str(bundle_dir), out=tmp_path,
+            progress=False, scenes=scenes, log=lambda *a: None)
+  rec = allpairs.run(TASK, plan_fn=fake, scene_ids=[3, 1, 3], **kw)
+  assert sorted(rec["scenes"]) == ["1", "3"] and rec["summary"]["scene_ids"] == [1, 3]
+  planned = np.concatenate([c["starts"][c["budget"] > 0] for c in fake.calls])
+  want = np.concatenate([np.repeat(scenes.start_q[s, rec["scenes"][str(s)]["start_index"]],
+                                   len(rec["scenes"][str(s)]["goal_index"]), 0) for s in (1, 3)])
+  np.testing.assert_array_equal(planned, want)
+  n = len(scenes.obstacles)
+  for bad in ([n], [-1], []):
+    with pytest.raises(allpairs.AllPairsError, match=f"the task has scenes 0-{n - 1}"):
+      allpairs.run(TASK, plan_fn=fake, scene_ids=bad, **kw)
+  with pytest.raises(SystemExit):
+    allpairs.main(["--task", TASK, "--scene-ids", "1,x", "--out", str(tmp_path)])
