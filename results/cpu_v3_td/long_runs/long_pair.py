@@ -1,12 +1,14 @@
 """Plan one packaged scene's query of one strategy alone with a long limit (investigation).
 
     python long_pair.py TASK STRATEGY SCENE LIMIT_S [--max-capacity N] [--no-obstacles]
-        [--checkpoint RUN]
+        [--checkpoint RUN] [--pairs I,J [I,J ...]]
 
 Runs ``jaxconn.bench.run_task`` up to SCENE, one query per plan call, every earlier scene's
 query with no iterations (so the scenes, pairs and keys are the benchmark's), and plans SCENE's
 query for LIMIT_S seconds; ``--no-obstacles`` switches the scene's random boxes off (the task's
-fixed boxes, e.g. tables, stay). Prints one JSON line: status, iterations, steps, tree sizes.
+fixed boxes, e.g. tables, stay); ``--pairs`` plans those (start, goal) candidate indices of the
+scene instead of the strategy's pick, one after the other, each alone. Prints a JSON line per
+planned pair: status, iterations, steps, tree sizes.
 """
 import argparse
 import json
@@ -28,8 +30,10 @@ p.add_argument("limit", type=float)
 p.add_argument("--max-capacity", type=int, default=1 << 21)
 p.add_argument("--no-obstacles", action="store_true")
 p.add_argument("--checkpoint", default="runs/{task}")
+p.add_argument("--pairs", nargs="+", default=None, help="candidate index pairs I,J")
 args = p.parse_args()
-calls, out = [], {}
+calls = []
+scenes = bench.load_scenes(args.task)
 
 
 def probe(fns, cfg, starts, goals, params, lower, upper, keys, **kw):
@@ -39,15 +43,21 @@ def probe(fns, cfg, starts, goals, params, lower, upper, keys, **kw):
                        time_limit=1.0)
   if args.no_obstacles:  # the last NUM_OBSTACLES boxes are the scene's random ones
     params = params.replace(active=params.active.at[:, -tasks.NUM_OBSTACLES:].set(False))
-  t = time.time()
-  res = cbirrt.plan(fns, cfg, starts, goals, params, lower, upper, keys, time_limit=args.limit)
-  time_s = float(res.time_s[0])
-  out.update(scene=args.scene, no_obstacles=args.no_obstacles,
-             status=cbirrt.Status(int(res.status[0])).name,
-             iterations=int(res.iterations[0]), steps=int(res.steps[0]),
-             time_s=None if math.isnan(time_s) else time_s, elapsed_s=float(res.elapsed_s),
-             tree_sizes=[int(x) for x in res.tree_sizes[0]], capacity=int(res.capacity),
-             wall_s=time.time() - t)
+  pairs = [None] if args.pairs is None else [tuple(map(int, x.split(","))) for x in args.pairs]
+  for pair in pairs:
+    if pair is not None:
+      starts = scenes.start_q[args.scene][pair[0]][None]
+      goals = scenes.goal_q[args.scene][pair[1]][None]
+    t = time.time()
+    res = cbirrt.plan(fns, cfg, starts, goals, params, lower, upper, keys, time_limit=args.limit)
+    time_s = float(res.time_s[0])
+    print(json.dumps(dict(
+        scene=args.scene, pair=pair, no_obstacles=args.no_obstacles,
+        status=cbirrt.Status(int(res.status[0])).name,
+        iterations=int(res.iterations[0]), steps=int(res.steps[0]),
+        time_s=None if math.isnan(time_s) else time_s, elapsed_s=float(res.elapsed_s),
+        tree_sizes=[int(x) for x in res.tree_sizes[0]], capacity=int(res.capacity),
+        wall_s=time.time() - t)), flush=True)
   return res
 
 
@@ -56,4 +66,3 @@ with tempfile.TemporaryDirectory() as tmp:
                  time_limit=args.limit, out=tmp, batch_queries=1, plan_fn=probe, progress=False,
                  check=0, checkpoint=args.checkpoint, max_capacity=args.max_capacity,
                  log=lambda *a, **k: None)
-print(json.dumps(out))
