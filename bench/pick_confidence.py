@@ -83,7 +83,7 @@ def main(argv=None) -> int:
   p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
   p.add_argument("results", help="a jaxconn.bench --out folder")
   p.add_argument("task")
-  p.add_argument("--checkpoint", required=True, help="run dir or model.bundle of the task's model")
+  p.add_argument("--checkpoint", required=True, help="run dir or model.bundle of the task's model ('{task}' is replaced)")
   p.add_argument("--strategies", default="joint,feature")
   p.add_argument("--planner", default="cbirrt")
   p.add_argument("--scenes-path", default=None, help="the records' scenes (default: packaged)")
@@ -97,8 +97,7 @@ def main(argv=None) -> int:
     if not path.is_file():
       p.error(f"no record {path}: run jaxconn.bench --task {args.task} --strategy {s} first")
     records[s] = json.loads(path.read_text())
-  bundle = pathlib.Path(args.checkpoint)
-  bundle = bundle / "model.bundle" if bundle.is_dir() else bundle
+  bundle = bench.bundle_path(args.task, args.checkpoint)
   if not bundle.is_file():
     p.error(f"no model at {bundle}: give the task's run directory or its model.bundle")
   try:

@@ -143,13 +143,6 @@ COMPACT_EVERY = 32
 # The narrowest batch that compacts (``plan``'s default): the tail of a small batch rarely
 # outlasts the compilation of a narrower one.
 COMPACT_MIN_WIDTH = 16
-
-
-def default_compact_every(mesh: jax.sharding.Mesh) -> int:
-  """``plan``'s compaction period for a batch on ``mesh``: ``COMPACT_EVERY`` where its
-  devices are CPUs, 0 (never) on accelerators (see the module docstring)."""
-  platforms = {d.platform for d in np.asarray(mesh.devices).flat}
-  return COMPACT_EVERY if platforms == {"cpu"} else 0
 # Solved problems shortcut per call (one compiled shape; padding rows are
 # disabled but still evaluated, and on the CPU every row costs its share).
 _SHORTCUT_LANES = {"cpu": 8}
@@ -161,6 +154,13 @@ _SHORTCUT_LANES_DEFAULT = 256
 # projection stretched by up to about 1.4x in one round.
 _EDGE_REACH = {"cpu": 1.15}
 _EDGE_REACH_DEFAULT = 1.5
+
+
+def default_compact_every(mesh: jax.sharding.Mesh) -> int:
+  """``plan``'s compaction period for a batch on ``mesh``: ``COMPACT_EVERY`` where its
+  devices are CPUs, 0 (never) on accelerators (see the module docstring)."""
+  platforms = {d.platform for d in np.asarray(mesh.devices).flat}
+  return COMPACT_EVERY if platforms == {"cpu"} else 0
 
 
 class Status(enum.IntEnum):
