@@ -13,8 +13,6 @@ Feature-Space, scenes where even the best pair has a low P. Writes
 
 from __future__ import annotations
 
-import argparse
-import json
 import pathlib
 import sys
 
@@ -80,23 +78,12 @@ def markdown(result: dict) -> str:
 
 
 def main(argv=None) -> int:
-  p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-  p.add_argument("results", help="a jaxconn.bench --out folder")
-  p.add_argument("task")
+  from _analysis import load_records, record_parser
+  p = record_parser(__doc__, "joint,feature")
   p.add_argument("--checkpoint", required=True, help="run dir or model.bundle of the task's model ('{task}' is replaced)")
-  p.add_argument("--strategies", default="joint,feature")
-  p.add_argument("--planner", default="cbirrt")
-  p.add_argument("--scenes-path", default=None, help="the records' scenes (default: packaged)")
-  p.add_argument("--out", default=None, help="default: RESULTS/TASK")
   args = p.parse_args(argv)
   from jaxconn import bench
-  folder = pathlib.Path(args.results) / args.task
-  records = {}
-  for s in args.strategies.split(","):
-    path = folder / f"{args.planner}_{s}.json"
-    if not path.is_file():
-      p.error(f"no record {path}: run jaxconn.bench --task {args.task} --strategy {s} first")
-    records[s] = json.loads(path.read_text())
+  folder, records = load_records(p, args, required=True)
   bundle = bench.bundle_path(args.task, args.checkpoint)
   if not bundle.is_file():
     p.error(f"no model at {bundle}: give the task's run directory or its model.bundle")
@@ -105,16 +92,10 @@ def main(argv=None) -> int:
     scenes = bench.load_scenes(args.task, args.scenes_path)
   except bench.BenchError as e:
     p.error(str(e))
-  from train import write_results
-  result = {"task": args.task, "model": model.header["payload_sha256"][:8],
-            "strategies": pair_confidence(records, scenes, model),
-            "environment": bench.environment(),
-            "command": "python bench/pick_confidence.py " + " ".join(
-                sys.argv[1:] if argv is None else argv)}
-  text = markdown(result)
-  write_results("pick_confidence", result, text, out=args.out or folder)
-  print(text)
-  return 0
+  from _analysis import write_analysis
+  return write_analysis("pick_confidence", {"task": args.task, "model": model.header["payload_sha256"][:8],
+                                            "strategies": pair_confidence(records, scenes, model)},
+                        markdown, args.out or folder, argv)
 
 
 if __name__ == "__main__":

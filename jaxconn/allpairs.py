@@ -240,8 +240,8 @@ class _Scene:
 def run(task_name: str, *, num_scenes: int = 10, time_limit: float = 10.0,
         max_candidates: int = 8, checkpoint: str = "runs/{task}",
         out: str | os.PathLike = "results", seed: int = 0, batch_scenes: int = 0,
-        max_iters: int | None = None, capacity: int = 8192, shortcut_iters: int = 0,
-        bins: int = 10, bin_mode: str = "count", scenes=None,
+        max_iters: int | None = None, capacity: int = 8192, max_capacity: int = 0,
+        shortcut_iters: int = 0, bins: int = 10, bin_mode: str = "count", scenes=None,
         scenes_path: str | None = None, scene_ids: Sequence[int] | None = None,
         plan_fn: Callable | None = None,
         progress: bool = True, command: str | None = None, log=print) -> dict:
@@ -251,6 +251,9 @@ def run(task_name: str, *, num_scenes: int = 10, time_limit: float = 10.0,
   studies those scenes instead of the first ``num_scenes`` (e.g. the ones a benchmark
   failed);
   ``plan_fn`` overrides ``cbirrt.plan`` (same signature; tests);
+  ``max_capacity`` > ``capacity`` lets full trees grow to it (as the benchmark's do; 0: trees
+  stay at ``capacity`` nodes, enough for the 10 s default, and a pair whose trees fill ends
+  FULL, counted as not connected);
   ``shortcut_iters`` is the planner's shortcutting (paths are not used here;
   0 saves the post-processing). ``command`` is recorded as the environment's
   command line.
@@ -284,7 +287,10 @@ def run(task_name: str, *, num_scenes: int = 10, time_limit: float = 10.0,
       raise AllPairsError(f"scene ids {bad or 'none given'}: the task has scenes 0-"
                           f"{len(scenes.obstacles) - 1}; pass --scene-ids as a comma list of those")
     which = f"scenes {ids}"
-  cfg = ptasks.planner_config(capacity=capacity, shortcut_iters=shortcut_iters)
+  if max_capacity and max_capacity < capacity:
+    raise AllPairsError(f"--max-capacity {max_capacity} is below --capacity {capacity}: give 0 "
+                        "(trees of a fixed size) or a ceiling >= the starting capacity")
+  cfg = ptasks.planner_config(capacity=capacity, max_capacity=max_capacity, shortcut_iters=shortcut_iters)
   fns = ptasks.task_fns(task)
   settings = {"time_limit": float(time_limit), "max_iters": max_iters,
               "max_candidates": int(max_candidates), "seed": int(seed),
@@ -356,7 +362,7 @@ def run(task_name: str, *, num_scenes: int = 10, time_limit: float = 10.0,
         bar.n = done0 + int(np.sum(st != cbirrt.Status.TIMEOUT))
         bar.set_postfix(t=f"{p.elapsed_s:.0f}s", solved=int(np.sum(st == cbirrt.Status.SOLVED)),
                         refresh=False)
-        bar.refresh()
+        bar.update(0)  # redraws at most every mininterval, unlike refresh()
 
       log(f"[allpairs] {task_name}: planning {real} pairs of {len(group)} scenes in one batch "
           f"({pad} padding), {time_limit:g} s limit (compiling first)")
@@ -503,7 +509,12 @@ def write_report(rec: dict, out: str | os.PathLike) -> list[pathlib.Path]:
       f"({_num(sm['connection_rate'], '{:.1%}')}); scenes with a connected pair "
       f"{sm['scenes_any_connected']}, with both classes {sm['scenes_both_classes']}; "
       f"statuses {sm['status_counts']}",
-      "- a timeout counts as not observed connected: C is a lower bound on connectivity", "",
+      "- a timeout counts as not observed connected: C is a lower bound on connectivity",
+      *([f"- {sm['status_counts']['FULL']} pairs filled their {st['planner_config']['capacity']:,}-node "
+         "trees before the limit (FULL, not connected here either): raise --capacity or let the "
+         "trees grow with --max-capacity for a limit this long"]
+        if sm["status_counts"].get("FULL") and not st["planner_config"].get("max_capacity") else []),
+      "",
       "| score | ROC-AUC pooled | ROC-AUC per scene (mean) | scenes | top-1 success |",
       "|---|---|---|---|---|"]
   for m, name in (("feature", "Feature-Space (-feature distance)"),
@@ -610,6 +621,9 @@ def main(argv: Sequence[str] | None = None) -> int:
   p.add_argument("--batch-scenes", type=int, default=0,
                  help="scenes per batched plan call (0: all in one)")
   p.add_argument("--capacity", type=int, default=8192, help="tree capacity (nodes)")
+  p.add_argument("--max-capacity", type=int, default=0,
+                 help="full trees grow up to this many nodes (0: no growth; the benchmark's "
+                      "100 s queries use 262144)")
   p.add_argument("--shortcut-iters", type=int, default=0, help="planner shortcutting rounds")
   p.add_argument("--bins", type=int, default=10, help="calibration bins")
   p.add_argument("--bin-mode", default="count", choices=BIN_MODES,
@@ -626,7 +640,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     rec = run(args.task, num_scenes=args.scenes, time_limit=args.time_limit,
               max_candidates=args.max_candidates, checkpoint=args.checkpoint, out=args.out,
               seed=args.seed, batch_scenes=args.batch_scenes, max_iters=args.max_iters,
-              capacity=args.capacity, shortcut_iters=args.shortcut_iters, bins=args.bins,
+              capacity=args.capacity, max_capacity=args.max_capacity,
+              shortcut_iters=args.shortcut_iters, bins=args.bins,
               bin_mode=args.bin_mode, scenes_path=args.scenes_path,
               scene_ids=ids, progress=not args.no_progress,
               command=" ".join(["python -m jaxconn.allpairs"] + argv))

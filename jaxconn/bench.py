@@ -655,7 +655,7 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
       bar.n = done0 + int(np.sum(p.status != cbirrt.Status.TIMEOUT))
       bar.set_postfix(t=f"{p.elapsed_s:.0f}s", solved=int(np.sum(
           p.status == cbirrt.Status.SOLVED)), refresh=False)
-      bar.refresh()
+      bar.update(0)  # redraws at most every mininterval (TQDM_MININTERVAL), unlike refresh()
 
     group = sorted({q.scene for q in batch})
     scenes_txt = (f"scene {group[0]}" if len(group) == 1

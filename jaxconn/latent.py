@@ -234,7 +234,7 @@ def train_latent(task_name: str, dataset: Mapping[str, np.ndarray],
       rows.append(row)
       with metrics_path.open("a") as f:
         f.write(json.dumps(row) + "\n")
-      bar.set_postfix(loss=f"{row['loss']:.4f}")
+      bar.set_postfix(loss=f"{row['loss']:.4f}", refresh=False)  # shown at the next throttled redraw
     if done % cfg.checkpoint_every == 0 or done == cfg.epochs:
       mngr.save(done, args=ocp.args.StandardSave(
           {"params": params, "opt_state": opt_state, "norm": norm}))

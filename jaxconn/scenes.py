@@ -1,6 +1,7 @@
 """Seeded benchmark scenes: obstacles, start / goal object poses and their IK candidate sets.
 
 ``python -m jaxconn.scenes --task dual_fixed --num 100 --seed 0 --out results/scenes``
+(``--min-candidates K``: a scene needs K candidates per side instead of the spec's)
 
 A scene (SPEC.md, "Benchmark protocol") is the task's fixed scene geometry (mount + shelf /
 tables / low boxes) plus `tasks.NUM_OBSTACLES` = 3 random axis-aligned boxes, a start and a
@@ -49,7 +50,8 @@ Sampling (all ranges are `SCENE_SPECS`, per task):
   y in [0.20, 0.45], z in [-0.05, 0.20], half sizes 0.03-0.06).
 - Rejection: a scene is rejected and resampled when the held object at the start or goal
   pose is closer than `OBJECT_CLEARANCE` to any box (fixed scene or obstacle) — then every
-  candidate would collide — or when either side has fewer than `MIN_CANDIDATES` candidates.
+  candidate would collide — or when either side has fewer than the spec's ``min_candidates``
+  candidates (`MIN_CANDIDATES` = 2 unless the task's spec asks for more).
   Attempt j of scene i uses the key ``fold_in(fold_in(PRNGKey(seed), i), j)``, so scene i
   depends only on (task, seed, i, attempts) and not on how many scenes are generated.
 
@@ -132,6 +134,10 @@ class SceneSpec:
   obstacles: tuple   # NUM_OBSTACLES BoxRange
   base_mat: tuple = ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0))  # object frame at yaw 0
   max_iters: int = 100  # IK iterations per seed (every seed runs them all under vmap: the cost)
+  # Candidates a scene needs on each side (>= MIN_CANDIDATES). A pose where few of the IK
+  # attempts survive the scene's boxes is mostly walled in, and its few candidates often lie in
+  # pockets that connect to nothing on the other side (measured on tocabi_dual: see its spec).
+  min_candidates: int = MIN_CANDIDATES
 
 
 # Cup upright (tool x = world z) and approached from the robot (tool z = world +x).
@@ -201,6 +207,9 @@ def check_scene_spec(spec: SceneSpec, task_name: str = "?") -> None:
   tasks_lib._check_rotation(spec.base_mat, f"{where}: base_mat")
   if not (isinstance(spec.max_iters, int) and spec.max_iters >= 1):
     raise ValueError(f"{where}: max_iters must be a positive int, got {spec.max_iters!r}")
+  if not (isinstance(spec.min_candidates, int) and spec.min_candidates >= MIN_CANDIDATES):
+    raise ValueError(f"{where}: min_candidates must be an int >= {MIN_CANDIDATES} (candidates per side "
+                     f"a scene needs), got {spec.min_candidates!r}")
 
 
 # ---------------------------------------------------------------------------------------
@@ -475,9 +484,11 @@ def load_scenes(task_name: str, path: str | os.PathLike | None = None) -> Scenes
 # ---------------------------------------------------------------------------------------
 def generate_scenes(task_name: str, num: int = 100, seed: int = 0, attempts: int = 100, progress: bool = True,
                     *, max_iters: int | None = None, max_tries: int = MAX_TRIES,
-                    batch_scenes: int = BATCH_SCENES, stats: dict | None = None) -> Scenes:
+                    batch_scenes: int = BATCH_SCENES, stats: dict | None = None,
+                    min_candidates: int | None = None) -> Scenes:
   """Generates `num` scenes of `task_name` (module docstring); deterministic in (task, seed, i,
-  attempts, max_iters, batch_scenes). `stats`, if given, receives counters and timings."""
+  attempts, max_iters, batch_scenes, min_candidates). `stats`, if given, receives counters and
+  timings. `min_candidates` overrides the spec's (candidates a scene needs per side)."""
   import jaxconn
   task = tasks_lib.get_task(task_name)
   spec = SCENE_SPECS.get(task_name)
@@ -485,8 +496,12 @@ def generate_scenes(task_name: str, num: int = 100, seed: int = 0, attempts: int
     raise ValueError(f"task {task_name!r} has no scene spec (where start / goal poses and obstacles "
                      "go); register it with jaxconn.tasks.register_task(definition, scene_spec=SceneSpec(...))")
   max_iters = int(spec.max_iters if max_iters is None else max_iters)
-  if num < 1 or attempts < MIN_CANDIDATES:
-    raise ValueError(f"need num >= 1 and attempts >= {MIN_CANDIDATES}; got num={num}, attempts={attempts}")
+  need = int(spec.min_candidates if min_candidates is None else min_candidates)
+  if need < MIN_CANDIDATES:
+    raise ValueError(f"min_candidates must be >= {MIN_CANDIDATES}, got {need}")
+  if num < 1 or attempts < need:
+    raise ValueError(f"need num >= 1 and attempts >= {need} (the task's min_candidates); "
+                     f"got num={num}, attempts={attempts}")
   t0 = time.time()
   sample = _make_sampler(task, spec)
   solve = _make_ik(task, attempts, max_iters)
@@ -505,7 +520,7 @@ def generate_scenes(task_name: str, num: int = 100, seed: int = 0, attempts: int
       if tries[i] >= max_tries:
         raise RuntimeError(f"{task_name}: scene {i} found no valid draw in {max_tries} attempts "
                            f"({counts['clearance_rejects']} draws had the held object within {OBJECT_CLEARANCE} m "
-                           f"of a box, {counts['ik_rejects']} had < {MIN_CANDIDATES} IK candidates on a side); "
+                           f"of a box, {counts['ik_rejects']} had < {need} IK candidates on a side); "
                            "widen the pose ranges or shrink the obstacles in jaxconn.scenes.SCENE_SPECS")
       key = jax.random.fold_in(jax.random.fold_in(base, i), int(tries[i]))
       s = jax.device_get(sample(key))
@@ -531,7 +546,7 @@ def generate_scenes(task_name: str, num: int = 100, seed: int = 0, attempts: int
     retry = []
     for b, i in enumerate(batch):
       ks, kg = keep[2 * b], keep[2 * b + 1]
-      if ks.sum() >= MIN_CANDIDATES and kg.sum() >= MIN_CANDIDATES:
+      if ks.sum() >= need and kg.sum() >= need:
         out[i] = (draws[b], q[2 * b][ks], q[2 * b + 1][kg])
         tries[i] += 1
         bar.update(1)
@@ -574,6 +589,9 @@ def main(argv=None) -> None:
   p.add_argument("--num", type=int, default=100)
   p.add_argument("--seed", type=int, default=0)
   p.add_argument("--attempts", type=int, default=None, help="IK seeds per pose (default 100)")
+  p.add_argument("--min-candidates", type=int, default=None,
+                 help="candidates a scene needs per side (default: the task's SceneSpec, 2 unless raised); "
+                      "a scene below it is drawn again")
   p.add_argument("--out", default="results/scenes", help="output folder (<out>/<task>.npz and .json)")
   p.add_argument("--no-progress", action="store_true")
   a = p.parse_args(argv)
@@ -585,9 +603,17 @@ def main(argv=None) -> None:
   for name in names:
     stats = {}
     attempts = a.attempts or 100
-    scenes = generate_scenes(name, a.num, a.seed, attempts, progress=not a.no_progress, stats=stats)
+    if a.min_candidates is not None and a.min_candidates > attempts:
+      p.error(f"--min-candidates {a.min_candidates} exceeds --attempts {attempts}")
+    try:
+      scenes = generate_scenes(name, a.num, a.seed, attempts, progress=not a.no_progress, stats=stats,
+                               min_candidates=a.min_candidates)
+    except ValueError as e:
+      p.error(str(e))
     path = scenes.save(scenes_path(name, a.out))
     summary = dict(task=name, num=a.num, seed=a.seed, attempts=attempts, max_iters=scenes.max_iters,
+                   required_candidates=int(SCENE_SPECS[name].min_candidates if a.min_candidates is None
+                                           else a.min_candidates),
                    file_bytes=path.stat().st_size, device=str(jax.devices()[0]), versions=data_lib.versions(),
                    **stats)
     data_lib.atomic_write_text(path.with_suffix(".json"), json.dumps(summary, indent=2))

@@ -519,7 +519,7 @@ def train_and_evaluate(
       rows.append(row)
       with metrics_path.open("a") as f:
         f.write(json.dumps(row) + "\n")
-      bar.set_postfix(loss=f"{loss:.4f}")
+      bar.set_postfix(loss=f"{loss:.4f}", refresh=False)  # shown at the bar's next (throttled) redraw
     if done % tc.checkpoint_every == 0 or done == tc.epochs:
       _require_finite(state.params, f"the epoch-{done} checkpoint", workdir)
       mngr.save(done, args=ocp.args.StandardSave(_as_tree(state)))

@@ -109,7 +109,7 @@ class FakePlanner:
     budget = np.asarray(kw["max_iters"])
     self.calls.append(dict(starts=np.asarray(starts), goals=np.asarray(goals),
                            boxes=np.asarray(params.boxes), keys=np.asarray(keys), budget=budget,
-                           time_limit=kw["time_limit"]))
+                           time_limit=kw["time_limit"], cfg=cfg))
     b = len(starts)
     ok = (np.linalg.norm(np.asarray(starts) - np.asarray(goals), axis=-1) < self.threshold)
     ok &= budget > 0
@@ -241,3 +241,25 @@ def test_scene_ids_pick_the_scenes_studied(tmp_path, bundle_dir):
       allpairs.run(TASK, plan_fn=fake, scene_ids=bad, **kw)
   with pytest.raises(SystemExit):
     allpairs.main(["--task", TASK, "--scene-ids", "1,x", "--out", str(tmp_path)])
+
+
+def test_tree_growth_option_reaches_the_planner(tmp_path, bundle_dir):
+  # --max-capacity goes into the planner's config (and the record's settings); below the
+  # starting capacity it is refused. Fixed trees that fill are named in the report.
+  kw = dict(num_scenes=1, time_limit=2.0, max_candidates=2, checkpoint=str(bundle_dir),
+            progress=False, log=lambda *a: None)
+  fake = FakePlanner(1e9)
+  rec = allpairs.run(TASK, plan_fn=fake, out=tmp_path / "grow", capacity=512, max_capacity=4096, **kw)
+  assert {(c["cfg"].capacity, c["cfg"].max_capacity) for c in fake.calls} == {(512, 4096)}
+  assert rec["settings"]["planner_config"]["max_capacity"] == 4096
+  with pytest.raises(allpairs.AllPairsError, match="--max-capacity 256 is below --capacity 512"):
+    allpairs.run(TASK, plan_fn=fake, out=tmp_path / "bad", capacity=512, max_capacity=256, **kw)
+
+  def full(fns, cfg, starts, goals, params, lower, upper, keys, **k):
+    r = FakePlanner(0.0)(fns, cfg, starts, goals, params, lower, upper, keys, **k)
+    return dataclasses.replace(r, status=np.where(np.asarray(k["max_iters"]) > 0, cbirrt.Status.FULL, r.status))
+
+  rec = allpairs.run(TASK, plan_fn=full, out=tmp_path / "full", capacity=512, **kw)
+  assert rec["summary"]["status_counts"]["FULL"] == rec["summary"]["pairs"] > 0
+  text = allpairs.write_report(rec, tmp_path / "full")[0].read_text()
+  assert f"{rec['summary']['pairs']} pairs filled their 512-node trees" in text

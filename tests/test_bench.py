@@ -413,6 +413,24 @@ def test_compaction_reaches_the_planner_and_the_record(tmp_path, fo_scenes):
   assert any("narrowed to 1 -> 1 rows" in line and "2.5 s compacting" in line for line in logs)
 
 
+def test_progress_bar_redraws_at_most_every_mininterval(tmp_path, fo_scenes, monkeypatch, capsys):
+  """The planner reports after every chunk (a batch of 300 on a GPU: thousands of reports);
+  the bar redraws only when TQDM_MININTERVAL has passed, not at every report (session 39's
+  device logs held 200 KB of redrawn bars)."""
+  monkeypatch.setenv("TQDM_MININTERVAL", "60")
+
+  def fake_plan(fns, cfg, starts, goals, params, lower, upper, keys, **kw):
+    b = len(starts)
+    for k in range(500):
+      kw["progress"](cbirrt.Progress(elapsed_s=0.001 * k, status=np.zeros(b, int), iterations=np.full(b, k)))
+    return fake_result(starts, goals, np.ones(b, bool), fail=0)
+
+  bench.run_task("fixed_orientation", strategies=("joint",), num_scenes=2, time_limit=1.0, out=tmp_path,
+                 scenes=fo_scenes, check=0, progress=True, plan_fn=fake_plan, log=lambda *a: None)
+  err = capsys.readouterr().err
+  assert "2/2" in err and err.count("\r") < 10, err.count("\r")
+
+
 def test_resuming_other_strategies_needs_no_model(tmp_path, fo_scenes, bundle_dir):
   """Feature-Space done, Random left: the model is neither loaded nor needed."""
   name, calls = "fixed_orientation", []

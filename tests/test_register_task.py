@@ -180,7 +180,8 @@ def test_bad_regions_and_scene_specs(example):
                      (dataclasses.replace(spec, obstacles=spec.obstacles[:2]), "exactly 3 BoxRange"),
                      (dataclasses.replace(spec, obstacles=(dataclasses.replace(spec.obstacles[0], anchor="table"),)
                                           + spec.obstacles[1:]), "anchor 'table'"),
-                     (dataclasses.replace(spec, max_iters=0), "max_iters must be a positive int")):
+                     (dataclasses.replace(spec, max_iters=0), "max_iters must be a positive int"),
+                     (dataclasses.replace(spec, min_candidates=1), "min_candidates must be an int >= 2")):
     with pytest.raises(ValueError, match=match):
       tasks.register_task(d, bad)
   with pytest.raises(TypeError, match="SceneSpec"):

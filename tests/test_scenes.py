@@ -31,6 +31,32 @@ def test_same_seed_same_scenes(generated):
   assert dataclasses.replace(generated, start_q=q).fingerprint() != generated.fingerprint()
 
 
+def test_min_candidates_resamples_only_the_scenes_below_it(generated, monkeypatch):
+  """A spec's min_candidates above a scene's smaller candidate set sends that scene back for
+  another draw; a scene that already meets it keeps its first draw, bit for bit."""
+  counts = generated.num_candidates().min(axis=1)  # (S,) the smaller side per scene
+  need = int(counts.min()) + 1
+  monkeypatch.setitem(scenes.SCENE_SPECS, TASK, dataclasses.replace(scenes.SCENE_SPECS[TASK], min_candidates=need))
+  stats = {}
+  again = scenes.generate_scenes(TASK, stats=stats, **KW)
+  assert np.all(again.num_candidates() >= need)
+  low = counts < need
+  assert stats["ik_rejects"] >= int(low.sum()) and np.all(again.tries[low] > generated.tries[low])
+  for i in np.flatnonzero(~low):
+    np.testing.assert_array_equal(again.start_candidates(i), generated.start_candidates(i))
+    np.testing.assert_array_equal(again.goal_candidates(i), generated.goal_candidates(i))
+    assert again.tries[i] == generated.tries[i]
+  with pytest.raises(ValueError, match=f"attempts >= {need}"):
+    scenes.generate_scenes(TASK, **dict(KW, attempts=need - 1))
+  # The same rule given as an argument (the CLI's --min-candidates) overrides the spec's.
+  monkeypatch.setitem(scenes.SCENE_SPECS, TASK, dataclasses.replace(scenes.SCENE_SPECS[TASK], min_candidates=2))
+  by_arg = scenes.generate_scenes(TASK, min_candidates=need, **KW)
+  for name, a in again.arrays().items():
+    np.testing.assert_array_equal(getattr(by_arg, name), a, err_msg=name)
+  with pytest.raises(ValueError, match="min_candidates must be >= 2"):
+    scenes.generate_scenes(TASK, min_candidates=1, **KW)
+
+
 def _tool_frames(model, data, task):
   return ([data.site_xpos[s].copy() for s in task.tool_sites],
           [data.site_xmat[s].reshape(3, 3).copy() for s in task.tool_sites])
@@ -131,10 +157,10 @@ def test_missing_corrupt_and_wrong_files(generated, tmp_path):
 @pytest.mark.parametrize("name", sorted(scenes.SCENE_SPECS))
 def test_packaged_scenes(name):
   s = scenes.load_scenes(name)
-  assert len(s) == 100 and s.seed == 0 and s.attempts >= scenes.MIN_CANDIDATES
-  assert s.max_iters == scenes.SCENE_SPECS[name].max_iters
-  assert np.all(s.num_candidates() >= scenes.MIN_CANDIDATES)
   spec = scenes.SCENE_SPECS[name]
+  assert len(s) == 100 and s.seed == 0 and s.attempts >= spec.min_candidates >= scenes.MIN_CANDIDATES
+  assert s.max_iters == spec.max_iters
+  assert np.all(s.num_candidates() >= spec.min_candidates)
   assert np.all(_place_index(spec, s.start_pos) != _place_index(spec, s.goal_pos))
   assert s.margin == ptasks.DEFAULT_MARGIN == scenes.MARGIN
 

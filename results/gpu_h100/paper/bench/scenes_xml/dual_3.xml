@@ -1,0 +1,1 @@
+../../../../cpu_dual_triple_100s/per_query/scenes_xml/dual_3.xml

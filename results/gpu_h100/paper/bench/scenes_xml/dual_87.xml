@@ -1,0 +1,1 @@
+../../../../cpu_v2/scenes_xml/dual_87.xml

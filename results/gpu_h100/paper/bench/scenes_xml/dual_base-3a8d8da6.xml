@@ -1,0 +1,1 @@
+../../../../cpu_dual_triple_100s/per_query/scenes_xml/dual_base-3a8d8da6.xml
