@@ -53,7 +53,8 @@ Sampling (all ranges are `SCENE_SPECS`, per task):
   candidate would collide — or when either side has fewer than the spec's ``min_candidates``
   candidates (`MIN_CANDIDATES` = 2 unless the task's spec asks for more).
   Attempt j of scene i uses the key ``fold_in(fold_in(PRNGKey(seed), i), j)``, so scene i
-  depends only on (task, seed, i, attempts) and not on how many scenes are generated.
+  depends only on (task, seed, i, attempts, min_candidates) and not on how many scenes are
+  generated (its candidates also on which scenes share its IK batch).
 
 Storage: one compressed ``<task>.npz`` per task (written atomically) with ``obstacles``
 (S, 3, 2, 3) float64 [centre, half size], ``start_pos`` / ``goal_pos`` (S, 3) and
@@ -136,7 +137,8 @@ class SceneSpec:
   max_iters: int = 100  # IK iterations per seed (every seed runs them all under vmap: the cost)
   # Candidates a scene needs on each side (>= MIN_CANDIDATES). A pose where few of the IK
   # attempts survive the scene's boxes is mostly walled in, and its few candidates often lie in
-  # pockets that connect to nothing on the other side (measured on tocabi_dual: see its spec).
+  # pockets that connect to nothing on the other side (measured on tocabi_dual in session 39:
+  # results/cpu_v3_td/README.md; its >= 10 variant: results/scenes_td_k10, results/cpu_k10_td).
   min_candidates: int = MIN_CANDIDATES
 
 
@@ -500,7 +502,7 @@ def generate_scenes(task_name: str, num: int = 100, seed: int = 0, attempts: int
   if need < MIN_CANDIDATES:
     raise ValueError(f"min_candidates must be >= {MIN_CANDIDATES}, got {need}")
   if num < 1 or attempts < need:
-    raise ValueError(f"need num >= 1 and attempts >= {need} (the task's min_candidates); "
+    raise ValueError(f"need num >= 1 and attempts >= {need} (min_candidates: a scene needs that many per side); "
                      f"got num={num}, attempts={attempts}")
   t0 = time.time()
   sample = _make_sampler(task, spec)
@@ -603,8 +605,6 @@ def main(argv=None) -> None:
   for name in names:
     stats = {}
     attempts = a.attempts or 100
-    if a.min_candidates is not None and a.min_candidates > attempts:
-      p.error(f"--min-candidates {a.min_candidates} exceeds --attempts {attempts}")
     try:
       scenes = generate_scenes(name, a.num, a.seed, attempts, progress=not a.no_progress, stats=stats,
                                min_candidates=a.min_candidates)

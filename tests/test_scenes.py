@@ -55,6 +55,8 @@ def test_min_candidates_resamples_only_the_scenes_below_it(generated, monkeypatc
     np.testing.assert_array_equal(getattr(by_arg, name), a, err_msg=name)
   with pytest.raises(ValueError, match="min_candidates must be >= 2"):
     scenes.generate_scenes(TASK, min_candidates=1, **KW)
+  with pytest.raises(SystemExit):  # the CLI names the problem (argparse error), before any IK
+    scenes.main(["--task", TASK, "--attempts", "24", "--min-candidates", "30", "--out", "unused"])
 
 
 def _tool_frames(model, data, task):
