@@ -48,3 +48,24 @@ def load_records(p, args, required: bool) -> tuple:
   if not records:
     p.error(f"no {args.planner} record of {args.strategies} in {folder}: run jaxconn.bench first")
   return folder, records
+
+
+def record_queries(name: str, strategy: str, rec: dict, scenes) -> list:
+  """-> [(scene index, query)] of a benchmark record in scene order, each checked against the
+  loaded scenes (the scene exists, its candidate-set sizes are the record's); `name` prefixes
+  the errors (SystemExit naming the fix)."""
+  ids = sorted(rec["queries"], key=int)
+  if not ids:
+    raise SystemExit(f"{name}: the {strategy} record has no queries")
+  out = []
+  for k in ids:
+    q, s = rec["queries"][k], int(k)
+    if s >= len(scenes.obstacles):
+      raise SystemExit(f"{name}: the {strategy} record's scene {s} is not among the "
+                       f"{len(scenes.obstacles)} scenes loaded: pass its --scenes-path")
+    if (int(scenes.start_mask[s].sum()), int(scenes.goal_mask[s].sum())) != (
+        q["num_start_candidates"], q["num_goal_candidates"]):
+      raise SystemExit(f"{name}: scene {s}'s candidate sets differ from the {strategy} "
+                       "record's: it was made with other scenes (--scenes-path)")
+    out.append((s, q))
+  return out

@@ -27,24 +27,12 @@ THRESHOLDS = (2, 4, 6, 8, 10, 12, 15)
 
 def by_candidate_count(records: dict, scenes, thresholds=THRESHOLDS) -> dict:
   """{strategy: record} -> per threshold K: scenes with >= K candidates per side, solved, failed."""
-  counts = scenes.num_candidates()                       # (S, 2) start, goal
-  smaller = counts.min(axis=1)
+  from _analysis import record_queries
+  smaller = scenes.num_candidates().min(axis=1)  # (S,) the smaller of start and goal
   solved = {}
   for strategy, rec in records.items():
-    ids = sorted(rec["queries"], key=int)
-    if not ids:
-      raise SystemExit(f"candidate_counts: the {strategy} record has no queries")
-    row = {}
-    for k in ids:
-      q, s = rec["queries"][k], int(k)
-      if s >= len(smaller):
-        raise SystemExit(f"candidate_counts: the {strategy} record's scene {s} is not among the "
-                         f"{len(smaller)} scenes loaded: pass its --scenes-path")
-      if tuple(int(c) for c in counts[s]) != (q["num_start_candidates"], q["num_goal_candidates"]):
-        raise SystemExit(f"candidate_counts: scene {s}'s candidate sets differ from the {strategy} "
-                         "record's: it was made with other scenes (--scenes-path)")
-      row[s] = bool(q["success"])
-    solved[strategy] = row
+    solved[strategy] = {s: bool(q["success"]) for s, q in
+                        record_queries("candidate_counts", strategy, rec, scenes)}
   common = sorted(set.intersection(*(set(r) for r in solved.values())))
   rows = []
   for k in thresholds:

@@ -26,25 +26,14 @@ BINS = (0.0, 0.1, 0.2, 0.3, 1.0)
 
 def pair_confidence(records: dict, scenes, model) -> dict:
   """{strategy: record} -> {strategy: {P, solved, AUC, bins}} (P of each query's chosen pair)."""
+  from _analysis import record_queries
   from jaxconn import allpairs
   out = {}
   for strategy, rec in records.items():
-    ids = sorted(rec["queries"], key=int)
-    if not ids:
-      raise SystemExit(f"pick_confidence: the {strategy} record has no queries")
-    qs, qg, solved = [], [], []
-    for k in ids:
-      q, s = rec["queries"][k], int(k)
-      if s >= len(scenes.obstacles):
-        raise SystemExit(f"pick_confidence: the {strategy} record's scene {s} is not among the "
-                         f"{len(scenes.obstacles)} scenes loaded: pass its --scenes-path")
-      if (int(scenes.start_mask[s].sum()), int(scenes.goal_mask[s].sum())) != (
-          q["num_start_candidates"], q["num_goal_candidates"]):
-        raise SystemExit(f"pick_confidence: scene {s}'s candidate sets differ from the "
-                         f"{strategy} record's: it was made with other scenes (--scenes-path)")
-      qs.append(scenes.start_q[s][q["start_index"]])
-      qg.append(scenes.goal_q[s][q["goal_index"]])
-      solved.append(bool(q["success"]))
+    queries = record_queries("pick_confidence", strategy, rec, scenes)
+    qs = [scenes.start_q[s][q["start_index"]] for s, q in queries]
+    qg = [scenes.goal_q[s][q["goal_index"]] for s, q in queries]
+    solved = [bool(q["success"]) for _, q in queries]
     p = np.asarray(model.connectivity(np.stack(qs), np.stack(qg)), np.float64)
     y = np.asarray(solved)
     bins = []
@@ -52,10 +41,10 @@ def pair_confidence(records: dict, scenes, model) -> dict:
       m = (p >= lo) & ((p < hi) if hi < 1.0 else (p <= hi))
       bins.append({"lo": lo, "hi": hi, "queries": int(m.sum()), "solved": int(y[m].sum())})
     out[strategy] = {
-        "queries": len(ids), "solved": int(y.sum()), "auc": allpairs.auc(p, y),
+        "queries": len(queries), "solved": int(y.sum()), "auc": allpairs.auc(p, y),
         "median_p_solved": float(np.median(p[y])) if y.any() else None,
         "median_p_failed": float(np.median(p[~y])) if (~y).any() else None,
-        "bins": bins, "scenes": [int(k) for k in ids], "p": p.round(6).tolist(),
+        "bins": bins, "scenes": [s for s, _ in queries], "p": p.round(6).tolist(),
         "success": y.tolist()}
   return out
 
