@@ -578,7 +578,7 @@ def generate_scenes(task_name: str, num: int = 100, seed: int = 0, attempts: int
                   task_fingerprint=task.fingerprint)
   if stats is not None:
     nc = scenes.num_candidates()
-    stats.update(counts, seconds=time.time() - t0, draws=int(tries.sum()),
+    stats.update(counts, required_candidates=need, seconds=time.time() - t0, draws=int(tries.sum()),
                  rejection_rate=float(1 - num / tries.sum()), mean_start=float(nc[:, 0].mean()),
                  mean_goal=float(nc[:, 1].mean()), min_candidates=int(nc.min()), max_candidates=int(nc.max()))
   return scenes
@@ -612,8 +612,6 @@ def main(argv=None) -> None:
       p.error(str(e))
     path = scenes.save(scenes_path(name, a.out))
     summary = dict(task=name, num=a.num, seed=a.seed, attempts=attempts, max_iters=scenes.max_iters,
-                   required_candidates=int(SCENE_SPECS[name].min_candidates if a.min_candidates is None
-                                           else a.min_candidates),
                    file_bytes=path.stat().st_size, device=str(jax.devices()[0]), versions=data_lib.versions(),
                    **stats)
     data_lib.atomic_write_text(path.with_suffix(".json"), json.dumps(summary, indent=2))

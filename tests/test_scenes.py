@@ -39,7 +39,7 @@ def test_min_candidates_resamples_only_the_scenes_below_it(generated, monkeypatc
   monkeypatch.setitem(scenes.SCENE_SPECS, TASK, dataclasses.replace(scenes.SCENE_SPECS[TASK], min_candidates=need))
   stats = {}
   again = scenes.generate_scenes(TASK, stats=stats, **KW)
-  assert np.all(again.num_candidates() >= need)
+  assert np.all(again.num_candidates() >= need) and stats["required_candidates"] == need
   low = counts < need
   assert stats["ik_rejects"] >= int(low.sum()) and np.all(again.tries[low] > generated.tries[low])
   for i in np.flatnonzero(~low):
