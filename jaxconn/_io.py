@@ -92,7 +92,8 @@ def load_record(path: pathlib.Path, fresh: dict, expect: dict, what: str,
     diff = {k: (rec["settings"].get(k), v) for k, v in settings.items()
             if rec["settings"].get(k) != v}
     hint = (" (other scene files: pass the ones it was made with, e.g. --scenes-path "
-            "results/scenes_v1 for records older than the v2 scenes)") if "scenes" in diff else ""
+            "results/scenes_v1 for records older than the v2 scenes, results/scenes_v2 for "
+            "tocabi_dual records older than its v3 scenes)") if "scenes" in diff else ""
     raise error(f"{path} was made with other settings {diff} (old, new){hint}: use another "
                 "--out or delete the record to start over")
   return rec

@@ -51,7 +51,11 @@ Sampling (all ranges are `SCENE_SPECS`, per task):
 - Rejection: a scene is rejected and resampled when the held object at the start or goal
   pose is closer than `OBJECT_CLEARANCE` to any box (fixed scene or obstacle) — then every
   candidate would collide — or when either side has fewer than the spec's ``min_candidates``
-  candidates (`MIN_CANDIDATES` = 2 unless the task's spec asks for more).
+  candidates (`MIN_CANDIDATES` = 2 unless the task's spec asks for more: ``tocabi_dual``
+  needs 10 since its v3 file. On its v2 scenes, made with 2, Joint- and Feature-Space failed
+  mostly where a side kept few of its 100 IK attempts: such a pose is walled in by the boxes
+  and its few candidates often connect to nothing on the other side; see
+  results/cpu_v3_td/README.md and results/cpu_k10_td/README.md).
   Attempt j of scene i uses the key ``fold_in(fold_in(PRNGKey(seed), i), j)``, so scene i
   depends only on (task, seed, i, attempts, min_candidates) and not on how many scenes are
   generated (its candidates also on which scenes share its IK batch).
@@ -160,13 +164,14 @@ def _dual(tilt: float, max_iters: int = 100) -> SceneSpec:
       max_iters=max_iters)
 
 
-def _tocabi(tilt: float) -> SceneSpec:
+def _tocabi(tilt: float, min_candidates: int = MIN_CANDIDATES) -> SceneSpec:
   return SceneSpec(
       places=(PoseRange((0.35, -0.40, 0.92), (0.55, -0.22, 1.10), (-0.3, 0.3), tilt),
               PoseRange((0.35, 0.20, 1.00), (0.55, 0.30, 1.12), (-0.3, 0.3), tilt)),
       obstacles=(BoxRange("world", (0.35, -0.06, 0.95), (0.65, 0.06, 1.30), (0.03, 0.02, 0.05), (0.08, 0.05, 0.12)),
                  BoxRange("start", (-0.10, -0.20, 0.18), (0.15, 0.20, 0.30), (0.03, 0.03, 0.02), (0.07, 0.07, 0.05)),
-                 BoxRange("goal", (-0.10, -0.20, 0.18), (0.15, 0.20, 0.30), (0.03, 0.03, 0.02), (0.07, 0.07, 0.05))))
+                 BoxRange("goal", (-0.10, -0.20, 0.18), (0.15, 0.20, 0.30), (0.03, 0.03, 0.02), (0.07, 0.07, 0.05))),
+      min_candidates=min_candidates)
 
 
 SCENE_SPECS = {
@@ -184,7 +189,8 @@ SCENE_SPECS = {
         obstacles=(BoxRange("world", (0.10, -0.65, 1.45), (0.40, -0.45, 1.75), (0.03, 0.03, 0.05), (0.08, 0.06, 0.12)),
                    BoxRange("start", (0.45, 0.20, -0.05), (0.70, 0.45, 0.20), (0.03, 0.03, 0.03), (0.06, 0.06, 0.06)),
                    BoxRange("goal", (0.45, 0.20, -0.05), (0.70, 0.45, 0.20), (0.03, 0.03, 0.03), (0.06, 0.06, 0.06)))),
-    "tocabi_dual": _tocabi(0.15),
+    # >= 10 candidates per side since the v3 file (session 40; v2, with 2: results/scenes_v2/)
+    "tocabi_dual": _tocabi(0.15, min_candidates=10),
     "tocabi_dual_fixed": _tocabi(0.0),
 }
 

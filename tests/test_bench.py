@@ -315,7 +315,7 @@ def test_record_survives_partial_runs(tmp_path, fo_scenes):
 
   # Other scene files (another fingerprint) are refused, and so is a record without one.
   other = dataclasses.replace(scenes, fp="another")
-  with pytest.raises(bench.BenchError, match="other scene files.*--scenes-path"):
+  with pytest.raises(bench.BenchError, match="other scene files.*--scenes-path.*results/scenes_v2 for tocabi_dual"):
     bench.run_task(name, num_scenes=2, **{**kw, "scenes": other})
   del rec["settings"]["scenes"]
   path.write_text(json.dumps(rec))

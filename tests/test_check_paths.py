@@ -68,7 +68,8 @@ def test_wrong_folders_and_scenes_name_the_fix(tmp_path):
   rec, path = _copy(tmp_path, scenes=(0,))
   rec["settings"]["scenes"] = "0000000000000000"
   path.write_text(json.dumps(rec))
-  with pytest.raises(SystemExit, match="ran on scenes.*other candidate sets"):
+  with pytest.raises(SystemExit, match="ran on scenes.*other candidate sets: pass the scene files they "
+                     "ran on with --scenes-path"):
     cp.check_paths(tmp_path, TASK, strategies=("feature",))
   path.write_text("{broken")
   with pytest.raises(SystemExit, match="unreadable record"):

@@ -1,7 +1,7 @@
 """Plan one packaged scene's query of one strategy alone with a long limit (investigation).
 
-    python long_pair.py TASK STRATEGY SCENE LIMIT_S [--max-capacity N] [--no-obstacles]
-        [--no-collision] [--checkpoint RUN] [--pairs I,J [I,J ...]]
+    python long_pair.py TASK STRATEGY SCENE[,SCENE ...] LIMIT_S [--max-capacity N] [--no-obstacles]
+        [--no-collision] [--checkpoint RUN] [--scenes-path P] [--pairs I,J [I,J ...]]
 
 Runs ``jaxconn.bench.run_task`` up to SCENE, one query per plan call, every earlier scene's
 query with no iterations (so the scenes, pairs and keys are the benchmark's), and plans SCENE's
@@ -28,7 +28,7 @@ from jaxconn.planning import cbirrt  # noqa: E402
 p = argparse.ArgumentParser()
 p.add_argument("task")
 p.add_argument("strategy")
-p.add_argument("scene", type=int)
+p.add_argument("scene", type=lambda x: [int(v) for v in x.split(",")], help="a scene index or a comma list (each planned in turn, one compilation)")
 p.add_argument("limit", type=float)
 p.add_argument("--max-capacity", type=int, default=1 << 21)
 p.add_argument("--no-obstacles", action="store_true")
@@ -36,18 +36,19 @@ p.add_argument("--drop", type=int, nargs="+", default=None,
                help="switch off only these random boxes (0 = the box between the places, 1 = the start's, 2 = the goal's)")
 p.add_argument("--no-collision", action="store_true")
 p.add_argument("--checkpoint", default="runs/{task}")
+p.add_argument("--scenes-path", default=None, help="a scene file or folder other than the packaged one")
 p.add_argument("--pairs", nargs="+", default=None, help="candidate index pairs I,J")
 args = p.parse_args()
 if args.no_collision:  # before anything is traced: every distance reads as 1 m
   import jax.numpy as jnp
   tasks.Task.min_distance = lambda self, q, boxes=None, active=None: jnp.ones((), jnp.float32)
 calls = []
-scenes = bench.load_scenes(args.task)
+scenes = bench.load_scenes(args.task, args.scenes_path)
 
 
 def probe(fns, cfg, starts, goals, params, lower, upper, keys, **kw):
   calls.append(len(calls))
-  if len(calls) - 1 != args.scene:
+  if len(calls) - 1 not in args.scene:
     return cbirrt.plan(fns, cfg, starts, goals, params, lower, upper, keys, max_iters=0,
                        time_limit=1.0)
   if args.no_obstacles:  # the last NUM_OBSTACLES boxes are the scene's random ones
@@ -57,13 +58,13 @@ def probe(fns, cfg, starts, goals, params, lower, upper, keys, **kw):
   pairs = [None] if args.pairs is None else [tuple(map(int, x.split(","))) for x in args.pairs]
   for pair in pairs:
     if pair is not None:
-      starts = scenes.start_q[args.scene][pair[0]][None]
-      goals = scenes.goal_q[args.scene][pair[1]][None]
+      starts = scenes.start_q[len(calls) - 1][pair[0]][None]
+      goals = scenes.goal_q[len(calls) - 1][pair[1]][None]
     t = time.time()
     res = cbirrt.plan(fns, cfg, starts, goals, params, lower, upper, keys, time_limit=args.limit)
     time_s = float(res.time_s[0])
     print(json.dumps(dict(
-        scene=args.scene, pair=pair, no_obstacles=args.no_obstacles, no_collision=args.no_collision, drop=args.drop,
+        scene=len(calls) - 1, pair=pair, no_obstacles=args.no_obstacles, no_collision=args.no_collision, drop=args.drop,
         status=cbirrt.Status(int(res.status[0])).name,
         iterations=int(res.iterations[0]), steps=int(res.steps[0]),
         time_s=None if math.isnan(time_s) else time_s, elapsed_s=float(res.elapsed_s),
@@ -73,7 +74,7 @@ def probe(fns, cfg, starts, goals, params, lower, upper, keys, **kw):
 
 
 with tempfile.TemporaryDirectory() as tmp:
-  bench.run_task(args.task, strategies=(args.strategy,), num_scenes=args.scene + 1,
+  bench.run_task(args.task, strategies=(args.strategy,), num_scenes=max(args.scene) + 1,
                  time_limit=args.limit, out=tmp, batch_queries=1, plan_fn=probe, progress=False,
-                 check=0, checkpoint=args.checkpoint, max_capacity=args.max_capacity,
+                 check=0, checkpoint=args.checkpoint, scenes_path=args.scenes_path, max_capacity=args.max_capacity,
                  log=lambda *a, **k: None)
