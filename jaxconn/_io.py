@@ -27,6 +27,11 @@ from typing import Any
 
 import numpy as np
 
+# Where the scene files that records made before a regeneration ran on are kept (for the
+# errors that refuse a record made on other scene files).
+EARLIER_SCENES = ("results/scenes_v1 for records older than the v2 scenes, results/scenes_v2 "
+                  "for tocabi_dual records older than its v3 scenes")
+
 
 def _new_temp(path: pathlib.Path) -> tuple[int, pathlib.Path]:
   """A new temporary file beside ``path``, created as open() creates files: mode 0o666 less
@@ -92,8 +97,7 @@ def load_record(path: pathlib.Path, fresh: dict, expect: dict, what: str,
     diff = {k: (rec["settings"].get(k), v) for k, v in settings.items()
             if rec["settings"].get(k) != v}
     hint = (" (other scene files: pass the ones it was made with, e.g. --scenes-path "
-            "results/scenes_v1 for records older than the v2 scenes, results/scenes_v2 for "
-            "tocabi_dual records older than its v3 scenes)") if "scenes" in diff else ""
+            f"{EARLIER_SCENES})") if "scenes" in diff else ""
     raise error(f"{path} was made with other settings {diff} (old, new){hint}: use another "
                 "--out or delete the record to start over")
   return rec

@@ -288,8 +288,7 @@ def require_scenes(recs: dict[str, dict], scenes) -> None:
     raise BenchError(f"the records ran on scenes {sorted(map(str, ids))}, the scenes given "
                      f"are {scenes_id(scenes)}; their recorded start and goal indices point "
                      "into other candidate sets: pass the scene files they ran on with "
-                     "--scenes-path (earlier packaged sets: results/scenes_v1, and for "
-                     "tocabi_dual results/scenes_v2)")
+                     f"--scenes-path (e.g. {_io.EARLIER_SCENES})")
 
 
 def load_record(path: pathlib.Path, settings: dict, head: dict, log=None) -> dict:
