@@ -69,7 +69,7 @@ def markdown(result: dict) -> str:
 
 
 def main(argv=None) -> int:
-  from _analysis import load_records, record_parser
+  from _analysis import load_records, record_parser, write_analysis
   p = record_parser(__doc__, "random,joint,feature")
   p.add_argument("--thresholds", default=",".join(map(str, THRESHOLDS)))
   args = p.parse_args(argv)
@@ -83,7 +83,6 @@ def main(argv=None) -> int:
     scenes = bench.load_scenes(args.task, args.scenes_path)
   except bench.BenchError as e:
     p.error(str(e))
-  from _analysis import write_analysis
   return write_analysis("candidate_counts", {"task": args.task, "strategies": list(records),
                                              **by_candidate_count(records, scenes, thresholds)},
                         markdown, args.out or folder, argv)
