@@ -165,10 +165,12 @@ fi
 [[ ",$STAGES," == *",compaction,"* ]] && run compaction "${COMPACTION_S:-480}" \
   python3 bench/compaction.py --task dual_fixed --strategy random --batch 100 --long-row 4 \
   --long 1000 --out results/gpu_compaction ${COMPACTION_ARGS:-}
-# allpairs: every start x goal pair of 100 dual_fixed scenes (models from the models stage)
+# allpairs: every start x goal pair of 100 dual_fixed scenes (models from the models stage).
+# ALLPAIRS_ARGS, where given, replaces these defaults (all but --out and --no-progress), so the
+# report's recorded command is the one that ran (appended, the defaults' --task came first).
+ALLPAIRS_DEFAULT="--task dual_fixed --scenes 100 --time-limit 10 --max-candidates 8 --checkpoint $RUNS/{task}"
 [[ ",$STAGES," == *",allpairs,"* ]] && run allpairs "${ALLPAIRS_S:-540}" \
-  python3 -m jaxconn.allpairs --task dual_fixed --scenes 100 --time-limit 10 --max-candidates 8 \
-  --checkpoint "$RUNS/{task}" --out results/gpu_allpairs --no-progress ${ALLPAIRS_ARGS:-}
+  python3 -m jaxconn.allpairs ${ALLPAIRS_ARGS:-$ALLPAIRS_DEFAULT} --out results/gpu_allpairs --no-progress
 pack
 # A short summary, not a listing: the device returns only the last 12,000 characters of the
 # output, which a recursive listing filled (session 38), and `ls | head` under pipefail made

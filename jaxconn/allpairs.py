@@ -287,10 +287,10 @@ def run(task_name: str, *, num_scenes: int = 10, time_limit: float = 10.0,
       raise AllPairsError(f"scene ids {bad or 'none given'}: the task has scenes 0-"
                           f"{len(scenes.obstacles) - 1}; pass --scene-ids as a comma list of those")
     which = f"scenes {ids}"
-  if max_capacity and max_capacity < capacity:
-    raise AllPairsError(f"--max-capacity {max_capacity} is below --capacity {capacity}: give 0 "
-                        "(trees of a fixed size) or a ceiling >= the starting capacity")
-  cfg = ptasks.planner_config(capacity=capacity, max_capacity=max_capacity, shortcut_iters=shortcut_iters)
+  try:
+    cfg = ptasks.planner_config(capacity=capacity, max_capacity=max_capacity, shortcut_iters=shortcut_iters)
+  except ValueError as e:  # names the setting (CBiRRTConfig checks them all)
+    raise AllPairsError(f"{e} (command line: --capacity / --max-capacity / --shortcut-iters)") from e
   fns = ptasks.task_fns(task)
   settings = {"time_limit": float(time_limit), "max_iters": max_iters,
               "max_candidates": int(max_candidates), "seed": int(seed),

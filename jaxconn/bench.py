@@ -583,8 +583,11 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
   num = min(int(num_scenes), len(scenes.obstacles))
   if num < num_scenes:
     log(f"[bench] {task_name}: the scene file holds {num} scenes; planning those, not {num_scenes}")
-  cfg = ptasks.planner_config(**{"capacity": capacity, "max_capacity": max_capacity,
-                                 **(planner_overrides or {})})
+  try:
+    cfg = ptasks.planner_config(**{"capacity": capacity, "max_capacity": max_capacity,
+                                   **(planner_overrides or {})})
+  except ValueError as e:  # names the setting; on the command line: --capacity / --max-capacity
+    raise BenchError(f"{task_name}: {e} (command line: --capacity / --max-capacity)") from e
   fns = base_fns = ptasks.task_fns(task)
   settings = {"time_limit": float(time_limit), "seed": int(seed),
               "tol": ptasks.DEFAULT_TOL, "margin": ptasks.DEFAULT_MARGIN,

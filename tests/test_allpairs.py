@@ -252,7 +252,7 @@ def test_tree_growth_option_reaches_the_planner(tmp_path, bundle_dir):
   rec = allpairs.run(TASK, plan_fn=fake, out=tmp_path / "grow", capacity=512, max_capacity=4096, **kw)
   assert {(c["cfg"].capacity, c["cfg"].max_capacity) for c in fake.calls} == {(512, 4096)}
   assert rec["settings"]["planner_config"]["max_capacity"] == 4096
-  with pytest.raises(allpairs.AllPairsError, match="--max-capacity 256 is below --capacity 512"):
+  with pytest.raises(allpairs.AllPairsError, match="max_capacity 256 is below capacity 512"):
     allpairs.run(TASK, plan_fn=fake, out=tmp_path / "bad", capacity=512, max_capacity=256, **kw)
 
   def full(fns, cfg, starts, goals, params, lower, upper, keys, **k):

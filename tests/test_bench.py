@@ -131,6 +131,14 @@ def test_cli_rejects_bad_numbers(capsys, args, match):
   assert e.value.code == 2 and match in capsys.readouterr().err
 
 
+def test_cli_rejects_a_tree_ceiling_below_the_capacity(tmp_path):
+  # CBiRRTConfig refuses it before any model, scene or record is touched.
+  with pytest.raises(SystemExit, match="max_capacity 2048 is below capacity 4096.*--max-capacity"):
+    bench.main(["--task", "dual", "--capacity", "4096", "--max-capacity", "2048",
+                "--out", str(tmp_path), "--no-progress"])
+  assert not any(tmp_path.iterdir())
+
+
 def test_missing_model_and_scene_files_are_bench_errors(tmp_path):
   # A missing foo.bundle is not trained into (training writes <dir>/model.bundle).
   with pytest.raises(bench.BenchError, match=r"no model bundle at .*foo.bundle: pass an existing"):

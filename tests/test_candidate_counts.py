@@ -78,5 +78,15 @@ def test_cli_writes_json_and_markdown(tmp_path):
       tmp_path / "dual_fixed" / "candidate_counts.md").read_text()
   with pytest.raises(SystemExit):
     candidate_counts.main([str(tmp_path), "dual_fixed", "--thresholds", "2,x"])
+  # A record whose fingerprint names other scene files is refused even where the
+  # candidate-set sizes agree.
+  rec = dict(_record(counts, [True, False, True]), settings={"scenes": "0123abcd"})
+  (tmp_path / "dual_fixed" / "cbirrt_joint.json").write_text(json.dumps(rec))
+  with pytest.raises(SystemExit, match=f"ran on scenes 0123abcd, the scenes loaded are {s.fingerprint()}"
+                                       ".*--scenes-path"):
+    candidate_counts.main([str(tmp_path), "dual_fixed"])
+  rec["settings"]["scenes"] = s.fingerprint()
+  (tmp_path / "dual_fixed" / "cbirrt_joint.json").write_text(json.dumps(rec))
+  assert candidate_counts.main([str(tmp_path), "dual_fixed", "--thresholds", "2"]) == 0
   with pytest.raises(SystemExit):
     candidate_counts.main([str(tmp_path), "dual_fixed", "--strategies", "feature"])

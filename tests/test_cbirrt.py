@@ -466,6 +466,24 @@ def test_bad_shapes_raise():
                 -LIM3, LIM3, jax.random.key(0))
 
 
+def test_config_refuses_unusable_settings():
+  # Each unusable setting is refused when the config is built, naming it; the
+  # boundary values are accepted.
+  for kw, name in [(dict(step=0.0), "step"), (dict(step=float("nan")), "step"),
+                   (dict(lam=0.5), "lam"), (dict(capacity=1), "capacity"),
+                   (dict(capacity=4096, max_capacity=2048), "max_capacity 2048 is below capacity 4096"),
+                   (dict(max_extend_steps=0), "max_extend_steps"),
+                   (dict(edge_resolution=-0.01), "edge_resolution"), (dict(edge_margin=1.5), "edge_margin"),
+                   (dict(residual_tol=0.0), "residual_tol"), (dict(goal_bias=1.2), "goal_bias"),
+                   (dict(steps_per_chunk=0), "steps_per_chunk"), (dict(shortcut_iters=-1), "shortcut_iters")]:
+    with pytest.raises(ValueError, match=name):
+      cbirrt.CBiRRTConfig(**kw)
+  ok = cbirrt.CBiRRTConfig(capacity=2, max_capacity=2, lam=1.0, edge_margin=1.0, goal_bias=1.0,
+                           shortcut_iters=0)
+  assert ok.capacity_ceiling == 2
+  assert cbirrt.CBiRRTConfig(capacity=4096, max_capacity=0).capacity_ceiling == 4096
+
+
 def test_tree_add_nearest_branch_and_capacity():
   trees = tree_lib.init(jnp.zeros(2), jnp.ones(2), capacity=4)
   trees, a, ok_a = tree_lib.add(trees, 0, jnp.array([0.5, 0.0]), 0, True)

@@ -236,6 +236,32 @@ class CBiRRTConfig:
   steps_per_chunk: int = 128     # ticks in the first chunk (later adapted)
   shortcut_iters: int = 50       # shortcut rounds per solved path (0: none)
 
+  def __post_init__(self):
+    """Raises ValueError naming the first unusable setting and what would work."""
+    def need(ok, what):
+      if not ok:
+        raise ValueError(f"CBiRRTConfig: {what}")
+    need(self.step > 0 and math.isfinite(self.step), f"step must be a finite length > 0 (rad), got {self.step}")
+    need(self.lam >= 1 and math.isfinite(self.lam), f"lam must be >= 1 (a projected step may be lam * step long), got {self.lam}")
+    need(int(self.capacity) == self.capacity and self.capacity >= 2,
+         f"capacity must be an int >= 2 (slots per tree, the root included), got {self.capacity}")
+    need(int(self.max_capacity) == self.max_capacity and (self.max_capacity == 0 or self.max_capacity >= self.capacity),
+         f"max_capacity {self.max_capacity} is below capacity {self.capacity}: give 0 (trees of a fixed "
+         "size) or a ceiling >= the starting capacity")
+    need(int(self.max_extend_steps) == self.max_extend_steps and self.max_extend_steps >= 1,
+         f"max_extend_steps must be an int >= 1, got {self.max_extend_steps}")
+    need(self.edge_resolution > 0 and math.isfinite(self.edge_resolution),
+         f"edge_resolution must be a finite length > 0 (rad), got {self.edge_resolution}")
+    need(0 < self.edge_margin <= 1, f"edge_margin must be in (0, 1], got {self.edge_margin}")
+    need(self.residual_tol > 0 and math.isfinite(self.residual_tol),
+         f"residual_tol must be finite and > 0, got {self.residual_tol}")
+    need(0 <= self.goal_bias <= 1, f"goal_bias is a probability in [0, 1], got {self.goal_bias}")
+    need(self.reach_eps > 0, f"reach_eps must be > 0, got {self.reach_eps}")
+    need(int(self.steps_per_chunk) == self.steps_per_chunk and self.steps_per_chunk >= 1,
+         f"steps_per_chunk must be an int >= 1, got {self.steps_per_chunk}")
+    need(int(self.shortcut_iters) == self.shortcut_iters and self.shortcut_iters >= 0,
+         f"shortcut_iters must be an int >= 0 (0: no shortcutting), got {self.shortcut_iters}")
+
   @property
   def capacity_ceiling(self) -> int:
     """The most slots a tree may reach (``capacity`` unless growing)."""
