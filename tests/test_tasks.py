@@ -1,9 +1,8 @@
-"""Registry, exported scenes, and one smoke test over every task (build, jit, FK, project, collide, IK)."""
+"""Registry, exported scenes, and one smoke test over every task (build, jit, FK, project, null space, IK, export)."""
 
 import os
 
 import jax
-import jax.numpy as jnp
 import mujoco
 import numpy as np
 import pytest
@@ -27,20 +26,19 @@ def test_smoke(name, tmp_path):
   assert (task.n, task.manifold_dim) == EXPECTED[name]
   key = jax.random.PRNGKey(0)
   q0 = task.random_q(key, (64,))  # tocabi_dual_fixed: none of the first 8 projections converge
-  boxes, active = task.scene_boxes()
 
+  # (Collision distances: test_collision checks every task's against MuJoCo C.)
   @jax.jit
   def run(q0):
     q, ok, f = jax.vmap(task.project)(q0)
-    d = jax.vmap(lambda x: task.min_distance(x, jnp.asarray(boxes, jnp.float32), jnp.asarray(active)))(q)
     ns = jax.vmap(task.nullspace)(q)
     tp, _ = jax.vmap(task.tool_poses)(q)
-    return q, ok, f, d, ns, tp
+    return q, ok, f, ns, tp
 
-  q, ok, f, d, ns, tp = run(q0)
+  q, ok, f, ns, tp = run(q0)
   assert q.shape == (64, task.n) and ns.shape == (64, task.n, task.manifold_dim)
   assert tp.shape == (64, len(task.tool_sites), 3)
-  for x in (q, f, d, ns, tp):
+  for x in (q, f, ns, tp):
     assert np.all(np.isfinite(np.asarray(x)))
   pos, mat = task.sample_object_poses(key, 2)
   qi, keep, err = ik.solve_batch(task, key, pos, mat, restarts=4, max_iters=20)
