@@ -52,19 +52,19 @@ def load_records(p, args, required: bool) -> tuple:
 
 def record_queries(name: str, strategy: str, rec: dict, scenes) -> list:
   """-> [(scene index, query)] of a benchmark record in scene order, checked against the
-  loaded scenes: by the scene-set fingerprint where the record has one (as
-  `jaxconn.bench.require_scenes` does), and for every record by scene: the scene exists and
+  loaded scenes: by the scene-set fingerprint where the record has one (with
+  `jaxconn.bench.require_scenes`), and for every record by scene: the scene exists and
   its candidate-set sizes are the record's (all a record made before the fingerprints
   allows); `name` prefixes the errors (SystemExit naming the fix)."""
-  from jaxconn import _io, bench
+  from jaxconn import bench
   ids = sorted(rec["queries"], key=int)
   if not ids:
     raise SystemExit(f"{name}: the {strategy} record has no queries")
-  ran_on, given = rec.get("settings", {}).get("scenes"), bench.scenes_id(scenes)
-  if ran_on is not None and given is not None and ran_on != given:
-    raise SystemExit(f"{name}: the {strategy} record ran on scenes {ran_on}, the scenes loaded "
-                     f"are {given}: pass the scene files it ran on with --scenes-path (e.g. "
-                     f"{_io.EARLIER_SCENES})")
+  if rec.get("settings", {}).get("scenes") is not None and bench.scenes_id(scenes) is not None:
+    try:
+      bench.require_scenes({strategy: rec}, scenes)
+    except bench.BenchError as e:
+      raise SystemExit(f"{name}: the {strategy} record: {e}") from e
   out = []
   for k in ids:
     q, s = rec["queries"][k], int(k)

@@ -82,8 +82,8 @@ def test_cli_writes_json_and_markdown(tmp_path):
   # candidate-set sizes agree.
   rec = dict(_record(counts, [True, False, True]), settings={"scenes": "0123abcd"})
   (tmp_path / "dual_fixed" / "cbirrt_joint.json").write_text(json.dumps(rec))
-  with pytest.raises(SystemExit, match=f"ran on scenes 0123abcd, the scenes loaded are {s.fingerprint()}"
-                                       ".*--scenes-path"):
+  with pytest.raises(SystemExit, match=f"ran on scenes \\['0123abcd'\\], the scenes given are "
+                                       f"{s.fingerprint()}.*--scenes-path"):
     candidate_counts.main([str(tmp_path), "dual_fixed"])
   rec["settings"]["scenes"] = s.fingerprint()
   (tmp_path / "dual_fixed" / "cbirrt_joint.json").write_text(json.dumps(rec))
