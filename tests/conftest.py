@@ -11,8 +11,26 @@ _FLAGS = {"--xla_cpu_multi_thread_eigen": "false", "--xla_backend_optimization_l
 _xla = os.environ.get("XLA_FLAGS", "")
 os.environ["XLA_FLAGS"] = " ".join([_xla] + [f"{k}={v}" for k, v in _FLAGS.items() if k not in _xla]).strip()
 
+# One persistent compilation cache for the whole run: the first process to load this file (the
+# pytest-xdist controller, or the only process) makes a fresh folder, and its workers and every
+# subprocess a test starts (the CLIs, test_sharding's 4-device child) inherit the variable, so a
+# program another test file or process already compiled is loaded instead of compiled again. The
+# loaded executable is the one XLA produced for the same program and flags, so no result changes.
+# Fresh per run (a stale cache from other code can't leak in) and removed at the end by its maker.
+# JAX_COMPILATION_CACHE_DIR already set (or set to "" for none) is respected.
+_CACHE_OWNER = "JAX_COMPILATION_CACHE_DIR" not in os.environ
+if _CACHE_OWNER:
+  import tempfile
+  os.environ["JAX_COMPILATION_CACHE_DIR"] = tempfile.mkdtemp(prefix="jaxconn-test-jax-cache-")
+
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
+
+
+def pytest_unconfigure(config):
+  if _CACHE_OWNER:
+    import shutil
+    shutil.rmtree(os.environ["JAX_COMPILATION_CACHE_DIR"], ignore_errors=True)
 
 
 @pytest.fixture(scope="session")
