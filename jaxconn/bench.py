@@ -228,17 +228,43 @@ def git_commit(root: str | os.PathLike | None = None) -> str | None:
   return head.stdout.strip() + ("+dirty" if dirty else "")
 
 
+def cpu_model(cpuinfo: str | None = None) -> str:
+  """The host CPU as ``/proc/cpuinfo`` names its first processor, e.g. ``AMD EPYC (family 23,
+  model 1)``: a planning time in seconds means little without it (one 2-core VM of the same
+  name ran the same searches 2-3x slower on another day, results/cpu_s42_fo), and XLA:CPU
+  compiles for the host CPU, so another one may also round differently. Where there is no
+  ``/proc/cpuinfo`` (macOS, Windows): ``platform.processor()``."""
+  if cpuinfo is None:
+    try:
+      cpuinfo = pathlib.Path("/proc/cpuinfo").read_text()
+    except OSError:
+      return platform.processor() or platform.machine()
+  fields = {}
+  for line in cpuinfo.splitlines():
+    if not line.strip() and fields:
+      break  # the first processor's block only
+    key, sep, value = line.partition(":")
+    if sep:
+      fields.setdefault(key.strip(), value.strip())
+  name = fields.get("model name") or platform.processor() or platform.machine()
+  if "cpu family" in fields and "model" in fields:
+    return f"{name} (family {fields['cpu family']}, model {fields['model']})"
+  return name
+
+
 def environment() -> dict[str, Any]:
-  """Device, library versions, git commit and command line."""
+  """Device, library versions, host CPU and cores, git commit and command line."""
   import jax
   import jaxlib
   import mujoco
   dev = jax.devices()[0]
+  cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
   return {"device": f"{dev.platform}: {dev.device_kind} x{jax.device_count()}",
           "jax": jax.__version__, "jaxlib": jaxlib.__version__,
           "mujoco": mujoco.__version__, "numpy": np.__version__,
           "python": platform.python_version(), "host_cpu": platform.processor()
-          or platform.machine(), "git_commit": git_commit(),
+          or platform.machine(), "host_cpu_model": cpu_model(), "host_cores": cores,
+          "git_commit": git_commit(),
           "command": " ".join(["python -m jaxconn.bench"] + sys.argv[1:])
           if sys.argv and sys.argv[0].endswith("bench.py") else " ".join(sys.argv)}
 
@@ -927,7 +953,9 @@ def _settings_line(task: str, task_recs: dict, planner: str) -> str:
   commands = " + ".join(f"`{c}`" for c in dict.fromkeys(
       r.get("environment", {}).get("command") for r in task_recs.values()))
   versions = "".join(f", {k} {env[k]}" for k in ("ompl",) if k in env)
-  return (f"- `{task}`{who}: device {env.get('device')}, jax {env.get('jax')}, mujoco "
+  host = (f" on {env['host_cpu_model']}, {env['host_cores']} core(s) usable"
+          if str(env.get("device", "")).startswith("cpu") and env.get("host_cpu_model") else "")
+  return (f"- `{task}`{who}: device {env.get('device')}{host}, jax {env.get('jax')}, mujoco "
           f"{env.get('mujoco')}{versions}, commit {env.get('git_commit')}; "
           f"{max(_stats(r)['n'] for r in task_recs.values())} scenes, "
           f"{st['time_limit']:g} s limit ({'batch wall clock' if planner in PLANNERS else 'per query'}), "

@@ -561,6 +561,30 @@ def test_git_commit_marks_uncommitted_code(tmp_path):
   assert bench.git_commit(tmp_path) == head + "+dirty"
 
 
+def test_records_name_the_host_cpu_model(tmp_path):
+  """A CPU timing names its CPU: the first processor of /proc/cpuinfo, written in the table."""
+  two = ("processor\t: 0\nvendor_id\t: AuthenticAMD\ncpu family\t: 23\nmodel\t\t: 1\n"
+         "model name\t: AMD EPYC\nflags\t\t: fpu avx2\n\n"
+         "processor\t: 1\ncpu family\t: 25\nmodel\t\t: 17\nmodel name\t: Other CPU\n")
+  assert bench.cpu_model(two) == "AMD EPYC (family 23, model 1)"
+  # no family / model fields (e.g. some ARM kernels): the name alone
+  assert bench.cpu_model("processor\t: 0\nmodel name\t: ARMv8 Processor rev 1\n") == \
+      "ARMv8 Processor rev 1"
+  env = bench.environment()
+  assert env["host_cpu_model"] == bench.cpu_model() and env["host_cores"] >= 1
+  if pathlib.Path("/proc/cpuinfo").exists():
+    first = pathlib.Path("/proc/cpuinfo").read_text().split("\n\n")[0]
+    names = [ln.split(":", 1)[1].strip() for ln in first.splitlines() if ln.startswith("model name")]
+    assert not names or env["host_cpu_model"].startswith(names[0])
+  rec = _fake_record("triple", "joint", {0}, range(2))
+  rec["environment"] = dict(rec["environment"], device="cpu: cpu x1",
+                            host_cpu_model="AMD EPYC (family 23, model 1)", host_cores=1)
+  bench._write_json(bench.record_path(tmp_path, "triple", "cbirrt", "joint"), rec)
+  bench.write_tables(tmp_path)
+  assert "device cpu: cpu x1 on AMD EPYC (family 23, model 1), 1 core(s) usable," in \
+      (tmp_path / "table1.md").read_text()
+
+
 def test_mcnemar_exact_by_hand_and_against_scipy():
   from scipy import stats
   assert bench.mcnemar_exact(0, 0) == 1.0

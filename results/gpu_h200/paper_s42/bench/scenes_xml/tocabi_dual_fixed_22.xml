@@ -1,0 +1,1 @@
+../../../../cpu_v2/scenes_xml/tocabi_dual_fixed_22.xml

@@ -1,0 +1,1 @@
+../../../../cpu_peer_100s/scenes_xml/tocabi_dual_fixed_7.xml
