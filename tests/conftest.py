@@ -17,7 +17,9 @@ os.environ["XLA_FLAGS"] = " ".join([_xla] + [f"{k}={v}" for k, v in _FLAGS.items
 # program another test file or process already compiled is loaded instead of compiled again. The
 # loaded executable is the one XLA produced for the same program and flags, so no result changes.
 # Fresh per run (a stale cache from other code can't leak in) and removed at the end by its maker.
-# JAX_COMPILATION_CACHE_DIR already set (or set to "" for none) is respected.
+# JAX_COMPILATION_CACHE_DIR already set (or set to "" for none) is respected. Measured with
+# .ci/run on fresh clones the same day: 19 min 21 s without, 16 min 0 s with; JAX's 1 s compile
+# time below which an entry is not written is kept (0.25 s: 15 min 38 s, within run-to-run noise).
 _CACHE_OWNER = "JAX_COMPILATION_CACHE_DIR" not in os.environ
 if _CACHE_OWNER:
   import tempfile
