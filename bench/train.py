@@ -38,15 +38,9 @@ def environment() -> dict:
   """Device, host and library versions for a results file."""
   import flax  # pylint: disable=g-import-not-at-top
   import optax  # pylint: disable=g-import-not-at-top
+  from jaxconn import bench  # pylint: disable=g-import-not-at-top
   dev = jax.devices()[0]
-  cpu = platform.processor() or ""
-  try:
-    for line in pathlib.Path("/proc/cpuinfo").read_text().splitlines():
-      if line.startswith("model name"):
-        cpu = line.split(":", 1)[1].strip()
-        break
-  except OSError:
-    pass
+  cpu = bench.cpu_model()
   return {
       "platform": dev.platform, "device": str(dev),
       "device_kind": getattr(dev, "device_kind", ""),
