@@ -569,7 +569,8 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
              progress: bool = True,
              planner_overrides: dict | None = None, scenes_path: str | None = None,
              plan_fn: Callable | None = None, latent: dict | None = None,
-             lanes: int = 1, compact_every: int | None = None, log=print) -> dict[str, dict]:
+             lanes: int = 1, compact_every: int | None = None,
+             max_iterations: int | None = None, log=print) -> dict[str, dict]:
   """Runs (or resumes) one task's queries; -> {strategy: record}.
 
   ``scenes`` overrides ``load_scenes(task_name, scenes_path)``;
@@ -622,6 +623,12 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
     raise ValueError(f"lanes must be >= 1, got {lanes}")
   if lanes > 1:
     settings["lanes"] = int(lanes)
+  if max_iterations is not None:
+    if isinstance(max_iterations, bool) or not isinstance(max_iterations, (int, np.integer)) \
+        or not 1 <= max_iterations < 2 ** 31:
+      raise ValueError(f"max_iterations must be an integer in [1, 2^31) (iterations per "
+                       f"search) or None (no budget), got {max_iterations!r}")
+    settings["max_iterations"] = int(max_iterations)
   if planner == "latent":
     from jaxconn import latent as latent_lib
     chart_kw = {**LATENT_DEFAULTS, **(latent or {})}
@@ -693,10 +700,12 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
     log(f"[bench] {task_name}: planning {len(batch)} quer{'y' if len(batch) == 1 else 'ies'} "
         f"({scenes_txt}) in one batch, "
         f"{time_limit:g} s limit" + (f", {lanes} lanes per query" if lanes > 1 else "")
+        + (f", {max_iterations:,} iterations per search" if max_iterations is not None else "")
         + (" (compiling first)" if not planned else ""))
     res = plan_fn(fns, cfg, starts, goals, bparams, task.lower, task.upper, keys,
                   time_limit=float(time_limit), progress=on_progress if progress else None,
                   **({"lanes": int(lanes)} if lanes > 1 else {}),
+                  **({"max_iters": int(max_iterations)} if max_iterations is not None else {}),
                   **({"compact_every": int(compact_every)} if compact_every is not None else {}))
     bar.n = done0 + len(batch)
     bar.refresh()
@@ -724,6 +733,8 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
       for q in batch:
         e = records[q.strategy]["queries"][str(q.scene)]
         t = (f"after {e['time_s']:.2f} s" if e["time_s"] is not None  # solved ones only
+             else f"(budget {max_iterations or e['iterations']:,} iterations)"
+             if e["status"] == "BUDGET"
              else f"(limit {time_limit:g} s)")
         log(f"[bench] {task_name} scene {q.scene} {q.strategy}: {e['status']} {t}, "
             f"{e['iterations']:,} iterations ({planned} of {len(plannable)})")
@@ -955,11 +966,13 @@ def _settings_line(task: str, task_recs: dict, planner: str) -> str:
   versions = "".join(f", {k} {env[k]}" for k in ("ompl",) if k in env)
   host = (f" on {env['host_cpu_model']}, {env['host_cores']} core(s) usable"
           if str(env.get("device", "")).startswith("cpu") and env.get("host_cpu_model") else "")
+  budget = (f"budget {st['max_iterations']:,} iterations per search, "
+            if "max_iterations" in st else "")
   return (f"- `{task}`{who}: device {env.get('device')}{host}, jax {env.get('jax')}, mujoco "
           f"{env.get('mujoco')}{versions}, commit {env.get('git_commit')}; "
           f"{max(_stats(r)['n'] for r in task_recs.values())} scenes, "
           f"{st['time_limit']:g} s limit ({'batch wall clock' if planner in PLANNERS else 'per query'}), "
-          f"tol {st['tol']:g}, margin {st['margin']:g} m, {step}; "
+          f"{budget}tol {st['tol']:g}, margin {st['margin']:g} m, {step}; "
           f"command {commands}")
 
 
@@ -1132,6 +1145,12 @@ def main(argv: Sequence[str] | None = None) -> int:
                  help="independent searches per query, run side by side; the first to "
                       "solve it wins (OR parallelism for the latency of one query on a GPU; "
                       "on a CPU K lanes cost K times the work)")
+  p.add_argument("--max-iterations", type=positive(int), default=None,
+                 help="iteration budget per search beside the time limit (queries that "
+                      "spend it end BUDGET; recorded in the settings). With a time limit "
+                      "it never reaches, the outcome of every query is the same on any "
+                      "host, fast or slow (a wall-clock limit makes CPU success rates depend "
+                      "on the host: results/cpu_s42_fo/)")
   p.add_argument("--compact-every", type=int, default=None,
                  help="ticks between the points where a batch's search moves its running "
                       "queries into a narrower batch (default: 32 on a CPU, where it changes "
@@ -1161,7 +1180,7 @@ def main(argv: Sequence[str] | None = None) -> int:
                  capacity=args.capacity, max_capacity=args.max_capacity,
                  progress=not args.no_progress,
                  scenes_path=args.scenes_path, lanes=args.lanes,
-                 compact_every=args.compact_every,
+                 compact_every=args.compact_every, max_iterations=args.max_iterations,
                  latent={"step": args.latent_step, "jump_prob": args.jump_prob,
                          "sample_scale": args.latent_sample_scale})
       except BenchError as e:

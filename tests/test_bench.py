@@ -396,6 +396,44 @@ def test_lanes_reach_the_planner_and_the_settings(tmp_path, fo_scenes):
     bench.run_task("fixed_orientation", out=tmp_path / "k0", lanes=0, **kw)
 
 
+def test_iteration_budget_reaches_the_planner_the_settings_and_the_tables(tmp_path, fo_scenes):
+  """--max-iterations N: the planner gets max_iters=N (none without it), the settings and
+  the table's settings line say N, a query that spent it is stored BUDGET (a failure,
+  logged as such), and a record of another budget, or of none, is not resumed into."""
+  seen = []
+
+  def fake_plan(fns, cfg, starts, goals, params, lower, upper, keys, **kw):
+    seen.append(kw.get("max_iters"))
+    return fake_result(starts, goals, np.arange(len(starts)) == 0, fail=cbirrt.Status.BUDGET)
+
+  kw = dict(strategies=("joint",), num_scenes=2, time_limit=1000.0, scenes=fo_scenes, check=0,
+            progress=False, plan_fn=fake_plan)
+  logs = []
+  bench.run_task("fixed_orientation", out=tmp_path / "b", max_iterations=2500,
+                 log=logs.append, **kw)
+  bench.run_task("fixed_orientation", out=tmp_path / "n", **kw)
+  assert seen == [2500, None]
+  rec = lambda d: json.loads(bench.record_path(tmp_path / d, "fixed_orientation", "cbirrt",
+                                               "joint").read_text())
+  assert rec("b")["settings"]["max_iterations"] == 2500
+  assert "max_iterations" not in rec("n")["settings"]
+  assert [(q["success"], q["status"]) for q in rec("b")["queries"].values()] == [
+      (True, "SOLVED"), (False, "BUDGET")]
+  assert any("2,500 iterations per search" in line for line in logs)
+  assert any("scene 1 joint: BUDGET (budget 2,500 iterations)" in line for line in logs)
+  table = (tmp_path / "b" / "table1.md")
+  bench.write_tables(tmp_path / "b")
+  assert "budget 2,500 iterations per search" in table.read_text()
+  assert "iterations per search" not in (bench.write_tables(tmp_path / "n") and
+                                         (tmp_path / "n" / "table1.md").read_text())
+  for other in (tmp_path / "b", tmp_path / "n"):  # another budget / a budget where none was
+    with pytest.raises(bench.BenchError, match="max_iterations"):
+      bench.run_task("fixed_orientation", out=other, max_iterations=1000, **kw)
+  for bad in (0, -5, 2.5, True, 2 ** 31):
+    with pytest.raises(ValueError, match="max_iterations"):
+      bench.run_task("fixed_orientation", out=tmp_path / "x", max_iterations=bad, **kw)
+
+
 def test_compaction_reaches_the_planner_and_the_record(tmp_path, fo_scenes):
   """compact_every reaches the planner only when given (None: cbirrt's default), stays out
   of the settings (a timing option: records resume across it), and the widths the search
