@@ -17,7 +17,6 @@ import argparse
 import json
 import os
 import pathlib
-import platform
 import sys
 import time
 
@@ -35,25 +34,26 @@ H100_TARGET_S = 300.0
 
 
 def environment() -> dict:
-  """Device, host and library versions for a results file."""
+  """Device, host and library versions for a results file: ``jaxconn.bench.environment()``
+  (device, jax / jaxlib / mujoco / numpy / python versions, host CPU model and usable cores,
+  git commit) plus the fields these scripts' Markdown reads (platform, device name and kind,
+  device count, CPU and its cores, flax / optax versions, load average, command, date)."""
   import flax  # pylint: disable=g-import-not-at-top
   import optax  # pylint: disable=g-import-not-at-top
   from jaxconn import bench  # pylint: disable=g-import-not-at-top
   dev = jax.devices()[0]
-  cpu = bench.cpu_model()
-  return {
+  env = bench.environment()
+  env.update({
       "platform": dev.platform, "device": str(dev),
       "device_kind": getattr(dev, "device_kind", ""),
-      "num_devices": jax.device_count(), "cpu": cpu,
-      "cpu_count": os.cpu_count(), "python": platform.python_version(),
-      "jax": jax.__version__, "jaxlib": jax.lib.__version__ if hasattr(
-          jax.lib, "__version__") else jax.__version__,
+      "num_devices": jax.device_count(), "cpu": env["host_cpu_model"],
+      "cpu_count": os.cpu_count(),
       "flax": flax.__version__, "optax": optax.__version__,
-      "numpy": np.__version__,
       "load_avg_1m": os.getloadavg()[0],
       "command": " ".join([pathlib.Path(sys.executable).name, *sys.argv]),
       "date": time.strftime("%Y-%m-%d %H:%M:%S %Z"),
-  }
+  })
+  return env
 
 
 def load_note(env: dict) -> str:

@@ -623,6 +623,25 @@ def test_records_name_the_host_cpu_model(tmp_path):
       (tmp_path / "table1.md").read_text()
 
 
+def test_bench_scripts_records_name_commit_and_host_like_the_benchmarks():
+  """bench/train.py's environment(), which bench/{ik,kinematics,labels,query,scaling,train}.py
+  write into their results, holds jaxconn.bench.environment()'s fields (the commit, mujoco,
+  the host CPU model and usable cores) beside the ones their Markdown reads."""
+  import importlib.util
+
+  import mujoco
+  spec = importlib.util.spec_from_file_location(
+      "train_bench", pathlib.Path(__file__).resolve().parents[1] / "bench" / "train.py")
+  script = importlib.util.module_from_spec(spec)
+  spec.loader.exec_module(script)
+  env, base = script.environment(), bench.environment()
+  for k in ("jax", "mujoco", "numpy", "host_cpu_model", "host_cores", "git_commit"):
+    assert env[k] == base[k], k
+  assert env["mujoco"] == mujoco.__version__
+  assert env["cpu"] == bench.cpu_model() and env["device"] == str(jax.devices()[0])
+  assert env["platform"] == jax.devices()[0].platform and env["cpu_count"] >= env["host_cores"]
+
+
 def test_mcnemar_exact_by_hand_and_against_scipy():
   from scipy import stats
   assert bench.mcnemar_exact(0, 0) == 1.0
