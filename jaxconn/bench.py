@@ -253,7 +253,7 @@ def cpu_model(cpuinfo: str | None = None) -> str:
 
 
 def environment() -> dict[str, Any]:
-  """Device, library versions, host CPU and cores, git commit and command line."""
+  """Device, library versions, host CPU and cores, git commit, XLA flags and command line."""
   import jax
   import jaxlib
   import mujoco
@@ -265,6 +265,9 @@ def environment() -> dict[str, Any]:
           "python": platform.python_version(), "host_cpu": platform.processor()
           or platform.machine(), "host_cpu_model": cpu_model(), "host_cores": cores,
           "git_commit": git_commit(),
+          # XLA flags change the compiled code and so, on a CPU, possibly the searches
+          # (e.g. --xla_cpu_max_isa; bench/compare_runs.py compares two runs query by query)
+          "xla_flags": os.environ.get("XLA_FLAGS") or None,
           "command": " ".join(["python -m jaxconn.bench"] + sys.argv[1:])
           if sys.argv and sys.argv[0].endswith("bench.py") else " ".join(sys.argv)}
 
