@@ -25,6 +25,14 @@ else
   export PYTHONPATH="$PWD"
 fi
 export PYTHONUNBUFFERED=1 TF_CPP_MIN_LOG_LEVEL=2
+# The commit the records name: a lent machine's copy of .git may not follow the code (session
+# 42's later calls' records named its first call's commit). Before the call write it beside the
+# code and carry it (ignored):
+#   python -c "from jaxconn import bench; print(bench.git_commit())" > .device_commit
+if [ -f .device_commit ]; then
+  export JAXCONN_GIT_COMMIT="$(head -n 1 .device_commit | tr -cd '[:alnum:]+._-')"
+  echo "records name commit $JAXCONN_GIT_COMMIT (.device_commit)"
+fi
 # Progress bars redraw at most every 10 s (tqdm >= 4.66 reads this): at tqdm's default 0.1 s
 # one batch of 300 wrote 235 KB of redrawn bars into its log (session 38).
 export TQDM_MININTERVAL="${TQDM_MININTERVAL:-10}"

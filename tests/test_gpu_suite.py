@@ -14,6 +14,7 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 
 _PYTHON = """#!/bin/bash
 echo "$*" >> "$CALLS"
+[ -n "$JAXCONN_GIT_COMMIT" ] && echo "$JAXCONN_GIT_COMMIT" >> "$CALLS.commit"
 if [[ "$*" == *"-m jaxconn.train"* ]]; then  # a training run leaves its bundle
   w=$(echo "$*" | sed 's/.*--workdir \\([^ ]*\\).*/\\1/'); mkdir -p "$w"; echo m > "$w/model.bundle"
 fi
@@ -21,9 +22,11 @@ exit 0
 """
 
 
-def _suite(tmp_path, stages, **env):
+def _suite(tmp_path, stages, device_commit=None, **env):
   repo = tmp_path / "repo"  # a bare copy: no .whl/, no results to pack
   (repo / "bench").mkdir(parents=True, exist_ok=True)
+  if device_commit is not None:
+    (repo / ".device_commit").write_text(device_commit)
   shutil.copy(ROOT / "bench" / "gpu_suite.sh", repo / "bench")
   shim = tmp_path / "bin"
   shim.mkdir(exist_ok=True)
@@ -104,3 +107,24 @@ def test_jax_cache_is_carried_in_as_entries_or_a_returned_tgz(tmp_path):
   assert proc.returncode == 0, proc.stderr
   assert "jax cache: 2 entries carried in" in proc.stdout
   assert sorted(p.name for p in cache.iterdir()) == ["jit_a-cache", "jit_b-cache"]
+
+
+def test_a_carried_device_commit_is_what_the_records_name(tmp_path, monkeypatch):
+  """.device_commit (written beside the code before the call) reaches every python3 the suite
+  runs as JAXCONN_GIT_COMMIT (its first line, blanks and other non-commit characters dropped);
+  without it the variable stays unset. jaxconn.bench.git_commit() then returns it for its own checkout."""
+  proc, _ = _suite(tmp_path, "query", device_commit=" 1a2b3c4+dirty \r\nsecond line\n")
+  assert proc.returncode == 0, proc.stderr
+  assert "records name commit 1a2b3c4+dirty" in proc.stdout
+  seen = set((tmp_path / "calls.txt.commit").read_text().split())
+  assert seen == {"1a2b3c4+dirty"}
+  monkeypatch.delenv("JAXCONN_GIT_COMMIT", raising=False)
+  (tmp_path / "calls.txt.commit").unlink()
+  (tmp_path / "repo" / ".device_commit").unlink()
+  proc, _ = _suite(tmp_path, "query")
+  assert proc.returncode == 0 and not (tmp_path / "calls.txt.commit").exists()
+  from jaxconn import bench
+  own = bench.git_commit()
+  monkeypatch.setenv("JAXCONN_GIT_COMMIT", "feedbee")
+  assert bench.git_commit() == "feedbee"
+  assert bench.git_commit(ROOT) == own  # another root: git itself
