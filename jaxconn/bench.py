@@ -974,6 +974,8 @@ def _settings_line(task: str, task_recs: dict, planner: str) -> str:
   commands = " + ".join(f"`{c}`" for c in dict.fromkeys(
       r.get("environment", {}).get("command") for r in task_recs.values()))
   versions = "".join(f", {k} {env[k]}" for k in ("ompl",) if k in env)
+  if env.get("xla_flags"):  # they may change the compiled code's roundings (results/cpu_isa_fo)
+    versions += f", XLA_FLAGS `{env['xla_flags']}`"
   host = (f" on {env['host_cpu_model']}, {env['host_cores']} core(s) usable"
           if str(env.get("device", "")).startswith("cpu") and env.get("host_cpu_model") else "")
   budget = (f"budget {st['max_iterations']:,} iterations per search, "

@@ -619,8 +619,13 @@ def test_records_name_the_host_cpu_model(tmp_path):
                             host_cpu_model="AMD EPYC (family 23, model 1)", host_cores=1)
   bench._write_json(bench.record_path(tmp_path, "triple", "cbirrt", "joint"), rec)
   bench.write_tables(tmp_path)
-  assert "device cpu: cpu x1 on AMD EPYC (family 23, model 1), 1 core(s) usable," in \
-      (tmp_path / "table1.md").read_text()
+  text = (tmp_path / "table1.md").read_text()
+  assert "device cpu: cpu x1 on AMD EPYC (family 23, model 1), 1 core(s) usable," in text
+  assert "XLA_FLAGS" not in text
+  rec["environment"]["xla_flags"] = "--xla_cpu_max_isa=AVX2"  # flags that change the code
+  bench._write_json(bench.record_path(tmp_path, "triple", "cbirrt", "joint"), rec)
+  bench.write_tables(tmp_path)
+  assert ", XLA_FLAGS `--xla_cpu_max_isa=AVX2`, commit" in (tmp_path / "table1.md").read_text()
 
 
 def test_bench_scripts_records_name_commit_and_host_like_the_benchmarks():
