@@ -595,7 +595,13 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
   (``cbirrt.plan(lanes=K)``; recorded in the settings, so records of another K
   are not resumed into). ``compact_every``: ``cbirrt.plan``'s compaction period in
   ticks (None: its default, 32 on a CPU and off on a GPU; 0: off; not recorded in the
-  settings: on a CPU it changes timing only).
+  settings: on a CPU it changes timing only). ``max_iterations``: an iteration budget per
+  search (per lane) beside the time limit (``cbirrt.plan(max_iters=N)``; a query that
+  spends it ends BUDGET; recorded in the settings, so records of another budget are not
+  resumed into). With a time limit the budget never reaches, a query's outcome does not
+  depend on how fast the host is: the search is fixed by its key and the compiled code
+  (hosts of the same CPU model repeat it bit for bit; another instruction set may round
+  it elsewhere, results/cpu_isa_fo).
   """
   if planner not in PLANNERS:
     raise ValueError(f"unknown planner {planner!r}; use one of {PLANNERS}")
@@ -1160,9 +1166,11 @@ def main(argv: Sequence[str] | None = None) -> int:
   p.add_argument("--max-iterations", type=positive(int), default=None,
                  help="iteration budget per search beside the time limit (queries that "
                       "spend it end BUDGET; recorded in the settings). With a time limit "
-                      "it never reaches, the outcome of every query is the same on any "
-                      "host, fast or slow (a wall-clock limit makes CPU success rates depend "
-                      "on the host: results/cpu_s42_fo/)")
+                      "it never reaches, a query's outcome does not depend on the host's "
+                      "speed (a wall-clock limit makes CPU success rates do: "
+                      "results/cpu_s42_fo/); hosts of the same CPU model run the same "
+                      "searches, another instruction set may round them elsewhere "
+                      "(results/cpu_isa_fo/)")
   p.add_argument("--compact-every", type=int, default=None,
                  help="ticks between the points where a batch's search moves its running "
                       "queries into a narrower batch (default: 32 on a CPU, where it changes "
