@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The GPU benchmark suite in one call (device machine: Python 3.12, CUDA jax, no network).
 #
-#   bash bench/gpu_suite.sh [STAGES]   STAGES: comma list of kin,train,query,dual_data,ik,kin_all,paper,paper_plan,models,plan,latent,lanes,compile,allpairs,compaction
+#   bash bench/gpu_suite.sh [STAGES]   STAGES: comma list of kin,train,query,dual_data,ik,kin_all,paper,paper_plan,models,plan,latent,lanes,compile,allpairs,compaction,cpu_isa
 #
 # Installs the wheels carried in .whl/ (mujoco, mujoco-mjx, umap-learn, ...; see README),
 # runs the benchmarks, and packs results/*gpu*, the logs and the models into one archive,
@@ -12,7 +12,7 @@
 set -uo pipefail
 cd "$(dirname "$0")/.."
 STAGES="${1:-kin,train,query,kin_all}"
-KNOWN=kin,train,query,dual_data,ik,kin_all,paper,paper_plan,models,plan,latent,lanes,compile,allpairs,compaction
+KNOWN=kin,train,query,dual_data,ik,kin_all,paper,paper_plan,models,plan,latent,lanes,compile,allpairs,compaction,cpu_isa
 for s in ${STAGES//,/ }; do  # a misspelt stage would otherwise run nothing and waste the call
   [[ ",$KNOWN," == *",$s,"* ]] || { echo "gpu_suite: unknown stage '$s' (stages: $KNOWN)" >&2; exit 2; }
 done
@@ -173,6 +173,27 @@ fi
 [[ ",$STAGES," == *",compaction,"* ]] && run compaction "${COMPACTION_S:-480}" \
   python3 bench/compaction.py --task dual_fixed --strategy random --batch 100 --long-row 4 \
   --long 1000 --out results/gpu_compaction ${COMPACTION_ARGS:-}
+# cpu_isa: the device host's CPU, not its GPU (JAX_PLATFORMS=cpu, no compilation cache: CPU
+# cache reloads crashed jax 0.10.2): fixed_orientation Joint-Space, the first ISA_SCENES (16)
+# scenes, each query alone, 3,000 iterations per search, once compiled for this host and once
+# with XLA capped at AVX2, side by side on two cores. Compared with results/cpu_isa_fo/
+# (bench/compare_runs.py) it tells whether the cap makes two x86 hosts run the same searches.
+if [[ ",$STAGES," == *",cpu_isa,"* ]]; then
+  ISA=results/gpu_host_isa
+  mkdir -p $ISA && { lscpu > $ISA/lscpu.txt 2>/dev/null || true; }
+  ISA_ARGS="--task fixed_orientation --strategy joint --scenes ${ISA_SCENES:-16} --time-limit 3600
+    --max-iterations 3000 --batch-queries 1 --no-progress --check 0"
+  pin() { if command -v taskset >/dev/null && taskset -c "$1" true 2>/dev/null; then echo "taskset -c $1"; fi; }
+  isa() {  # isa NAME XLA_FLAGS CORE
+    JAX_PLATFORMS=cpu JAX_COMPILATION_CACHE_DIR= XLA_FLAGS="$2" timeout "${ISA_S:-300}" $(pin "$3") \
+      python3 -m jaxconn.bench $ISA_ARGS --out "$ISA/$1" > "$ISA/$1.log" 2>&1
+    echo "cpu_isa $1 (XLA_FLAGS='$2'): rc=$?"
+  }
+  echo "=== cpu_isa ($(date -u +%T)) ==="
+  isa default "" 2 & isa avx2 --xla_cpu_max_isa=AVX2 3 & wait
+  echo "=== cpu_isa done ($(date -u +%T)) ==="
+  pack
+fi
 # allpairs: every start x goal pair of 100 dual_fixed scenes (models from the models stage).
 # ALLPAIRS_ARGS, where given, replaces these defaults (all but --out and --no-progress), so the
 # report's recorded command is the one that ran (appended, the defaults' --task came first).

@@ -15,6 +15,7 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 _PYTHON = """#!/bin/bash
 echo "$*" >> "$CALLS"
 [ -n "$JAXCONN_GIT_COMMIT" ] && echo "$JAXCONN_GIT_COMMIT" >> "$CALLS.commit"
+[[ "$*" == *"gpu_host_isa"* ]] && echo "$JAX_PLATFORMS|$XLA_FLAGS|${JAX_COMPILATION_CACHE_DIR-unset}|$*" >> "$CALLS.isa"
 if [[ "$*" == *"-m jaxconn.train"* ]]; then  # a training run leaves its bundle
   w=$(echo "$*" | sed 's/.*--workdir \\([^ ]*\\).*/\\1/'); mkdir -p "$w"; echo m > "$w/model.bundle"
 fi
@@ -89,6 +90,24 @@ def test_compaction_stage_runs_its_benchmark(tmp_path):
   calls = [c for c in (tmp_path / "calls.txt").read_text().splitlines() if c.startswith("bench/")]
   assert calls == ["bench/compaction.py --task dual_fixed --strategy random --batch 100 "
                        "--long-row 4 --long 1000 --out results/gpu_compaction"]
+
+
+def test_cpu_isa_stage_runs_the_host_cpu_twice_with_and_without_the_cap(tmp_path):
+  """cpu_isa: two benchmark runs on the host's CPU (JAX_PLATFORMS=cpu, compilation cache off),
+  one with XLA_FLAGS capping the instruction set at AVX2, the same queries otherwise, each into
+  its own folder under results/gpu_host_isa (packed: the name holds 'gpu')."""
+  proc, cmds = _suite(tmp_path, "cpu_isa", JAX_CACHE="1", JAX_CACHE_DIR=str(tmp_path / "jc"))
+  assert proc.returncode == 0, proc.stderr
+  args = ("-m jaxconn.bench --task fixed_orientation --strategy joint --scenes 16 --time-limit "
+          "3600 --max-iterations 3000 --batch-queries 1 --no-progress --check 0 --out "
+          "results/gpu_host_isa/{}")
+  seen = sorted((tmp_path / "calls.txt.isa").read_text().splitlines())
+  assert seen == sorted([f"cpu|||{args.format('default')}",
+                         f"cpu|--xla_cpu_max_isa=AVX2||{args.format('avx2')}"])
+  assert "cpu_isa default (XLA_FLAGS=''): rc=0" in proc.stdout
+  assert "cpu_isa avx2 (XLA_FLAGS='--xla_cpu_max_isa=AVX2'): rc=0" in proc.stdout
+  with tarfile.open(tmp_path / "out" / "gpu_suite.tgz") as t:
+    assert any(n.endswith("gpu_host_isa/lscpu.txt") for n in t.getnames()), t.getnames()
 
 
 def test_jax_cache_is_carried_in_as_entries_or_a_returned_tgz(tmp_path):
