@@ -26,7 +26,6 @@ verdicts too (atomically). Exit status 0 when every common query is the same sea
 from __future__ import annotations
 
 import argparse
-import json
 import pathlib
 import sys
 from collections.abc import Sequence
@@ -37,7 +36,7 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 if str(ROOT) not in sys.path:
   sys.path.insert(0, str(ROOT))
 # pylint: disable=wrong-import-position
-from jaxconn import _io, bench  # noqa: E402
+from jaxconn import bench  # noqa: E402
 
 VERDICTS = ("identical", "rounding", "pair", "cut", "diverged")
 _STOPPED = ("TIMEOUT", "BUDGET")
@@ -165,8 +164,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     raise SystemExit(f"compare_runs: {e}") from e
   print(markdown(result), end="")
   if args.json:
-    text = json.dumps(result, indent=1) + "\n"
-    _io.atomic_write(pathlib.Path(args.json), lambda f: f.write(text))
+    bench._write_json(pathlib.Path(args.json), result)  # atomically, the records' layout
   return 0 if all(st["identical"] + st["rounding"] == st["scenes"]
                   for st in result["strategies"].values()) else 1
 
