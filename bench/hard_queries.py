@@ -16,12 +16,12 @@ evidence against it.
 The records under ``--out`` number the subset's scenes 0..k-1 (their search keys follow that
 numbering, so these are other searches than the benchmark's); ``hard_queries.json`` and
 ``hard_queries.md`` map them back to the benchmark's scene ids, with each query's pick and
-outcome.
+outcome; ``scenes/<task>.npz`` is the subset they ran on (``bench/check_paths.py OUT TASK
+--scenes-path OUT/scenes`` re-checks the paths).
 """
 
 import argparse
 import dataclasses
-import json
 import pathlib
 import sys
 
@@ -38,7 +38,8 @@ def subset(scenes, ids):
   return dataclasses.replace(scenes, **{k: v[np.asarray(ids)] for k, v in scenes.arrays().items()})
 
 
-def main(argv=None):
+def main(argv=None, plan_fn=None):
+  """The CLI; ``plan_fn`` replaces ``cbirrt.plan`` (tests)."""
   ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
   ap.add_argument("--task", required=True)
   ap.add_argument("--scene-ids", required=True, help="comma list of benchmark scene ids")
@@ -49,6 +50,8 @@ def main(argv=None):
   ap.add_argument("--checkpoint", default="runs/{task}")
   ap.add_argument("--scenes-path", default=None)
   ap.add_argument("--out", required=True)
+  ap.add_argument("--check", type=int, default=10 ** 6,
+                  help="solved paths per strategy re-checked with MuJoCo (default: all)")
   ap.add_argument("--no-progress", action="store_true")
   args = ap.parse_args(argv)
   ids = [int(s) for s in args.scene_ids.split(",") if s.strip()]
@@ -60,6 +63,9 @@ def main(argv=None):
     raise SystemExit(f"hard_queries: unknown strategies {unknown} (use {', '.join(bench.STRATEGIES)})")
   full = scenes_lib.load_scenes(args.task, args.scenes_path)
   sub = subset(full, ids)
+  # The records' scenes, so that `bench/check_paths.py OUT TASK --scenes-path OUT/scenes`
+  # can re-check their paths (their fingerprint is the subset's, not the benchmark's).
+  sub.save(pathlib.Path(args.out) / "scenes" / f"{args.task}.npz")
   # Random's pick is drawn per scene id: give it the benchmark's ids, not the subset's.
   real_select = bench.select_pairs
 
@@ -73,7 +79,7 @@ def main(argv=None):
     records = bench.run_task(args.task, strategies=strategies, num_scenes=len(ids),
                              time_limit=args.time_limit, out=args.out, checkpoint=args.checkpoint,
                              scenes=sub, lanes=args.lanes, max_iterations=args.max_iterations,
-                             check=10 ** 6, progress=not args.no_progress)
+                             check=args.check, progress=not args.no_progress, plan_fn=plan_fn)
   except bench.BenchError as e:
     raise SystemExit(f"hard_queries: {e}") from e
   finally:
