@@ -8,8 +8,37 @@ import os
 # differently (e.g. fewer fused multiply-adds); no test tolerance was loosened for it. Benchmarks
 # never set it. Flags already in XLA_FLAGS are kept.
 _FLAGS = {"--xla_cpu_multi_thread_eigen": "false", "--xla_backend_optimization_level": "0"}
+# XLA:CPU's older loop emitters instead of its fusion emitters: about half the compile time
+# (solve_many of triple: 9.4 against 18.2 s), and the suite is 85% JAX compilation (session 44,
+# jax.monitoring: of 1,937 s in tests, XLA compile 1,100 s, tracing 393 s, lowering 162 s), so
+# its wall time halves: 8 min 28 s against 16 min 29 s on the 2-core CPU the same day, 364 and
+# 360 tests. Same kind of trade as above, with one more cost: two programs that share a
+# computation may now round it differently, so results compared bit for bit across programs
+# are compared within one program (test_ik) or computed in children without this flag
+# (test_sharding, `default_emitter_flags`). A flag this XLA does not know would abort every
+# process, so it is tried once in a child first and left out if that fails (a later jaxlib
+# may drop it).
+_OPTIONAL = {"--xla_cpu_use_fusion_emitters": "false"}
 _xla = os.environ.get("XLA_FLAGS", "")
-os.environ["XLA_FLAGS"] = " ".join([_xla] + [f"{k}={v}" for k, v in _FLAGS.items() if k not in _xla]).strip()
+_flags = [f"{k}={v}" for k, v in _FLAGS.items() if k not in _xla]
+_try = [f"{k}={v}" for k, v in _OPTIONAL.items() if k not in _xla]
+if _try:
+  import subprocess
+  import sys
+  _probe = subprocess.run([sys.executable, "-c", "import jax.numpy as jnp; jnp.zeros(1).block_until_ready()"],
+                          env={**os.environ, "XLA_FLAGS": " ".join([_xla, *_flags, *_try]), "JAX_PLATFORMS": "cpu"},
+                          capture_output=True, timeout=120, check=False)
+  if _probe.returncode == 0:
+    _flags += _try
+os.environ["XLA_FLAGS"] = " ".join([_xla] + _flags).strip()
+
+
+def default_emitter_flags(flags: str) -> str:
+  """XLA_FLAGS without the optional compile-time flags above: for subprocesses whose results
+  are compared bit for bit across programs (one device against four), a property of XLA's
+  default pipeline that the loop emitters do not keep (they fuse, and so round, the 1- and the
+  4-device program differently)."""
+  return " ".join(f for f in flags.split() if f.split("=")[0] not in _OPTIONAL)
 
 # One persistent compilation cache for the whole run: the first process to load this file (the
 # pytest-xdist controller, or the only process) makes a fresh folder, and its workers and every

@@ -151,11 +151,12 @@ def test_solve_pose_with_repair_keeps_valid_seeds_and_adds_solutions():
   pos, mat = task.object_pose(jnp.asarray(q0))
   # min_dist 0: every valid seed is kept, so keep counts the valid seeds (64 seeds: 23 reach
   # the pose, one of them inside the box)
-  f = jax.jit(lambda rep: ik.solve_pose(task, jax.random.PRNGKey(5), pos, mat, restarts=64,
-                                        boxes=boxes, active=active, max_iters=200, min_dist=0.0,
-                                        repair_iters=rep), static_argnums=0)
-  q_a, keep_a, _ = f(0)
-  q_b, keep_b, _ = f(40)
+  def solve(rep):
+    return ik.solve_pose(task, jax.random.PRNGKey(5), pos, mat, restarts=64, boxes=boxes,
+                         active=active, max_iters=200, min_dist=0.0, repair_iters=rep)
+  # Both in one program: the plain solve is the same computation in both, so "unchanged" can be
+  # checked bit for bit (two programs may fuse, and so round, it differently: tests/conftest.py).
+  (q_a, keep_a, _), (q_b, keep_b, _) = jax.jit(lambda: (solve(0), solve(40)))()
   keep_a, keep_b = np.asarray(keep_a), np.asarray(keep_b)
   # the seeds valid without repair are returned unchanged and stay solutions
   np.testing.assert_array_equal(np.asarray(q_b)[keep_a], np.asarray(q_a)[keep_a])

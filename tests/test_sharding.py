@@ -2,9 +2,10 @@
 
 This pytest process has already initialised JAX with one CPU device, so the
 sharded runs happen in a subprocess started with
-``XLA_FLAGS=--xla_force_host_platform_device_count=4``; both processes run the
-same ``_compute`` (default ``mesh=None``: all visible devices) and the parent
-compares. Batches are chosen not to divide by 4, so padding is exercised.
+``XLA_FLAGS=--xla_force_host_platform_device_count=4``, the 1-device reference in
+another (both with XLA's default emitters: ``conftest.default_emitter_flags``); both
+run the same ``_compute`` (default ``mesh=None``: all visible devices) and the
+parent compares. Batches are chosen not to divide by 4, so padding is exercised.
 """
 
 import os
@@ -117,22 +118,29 @@ def _compute() -> dict[str, np.ndarray]:
 
 @pytest.fixture(scope="module")
 def results(tmp_path_factory):
-  path = tmp_path_factory.mktemp("sharding") / "sharded.npz"
-  env = dict(os.environ)
-  env["XLA_FLAGS"] = (env.get("XLA_FLAGS", "") + " --xla_force_host_platform_"
-                      f"device_count={NUM_DEVICES}").strip()
-  env["JAX_PLATFORMS"] = "cpu"
-  proc = subprocess.Popen([sys.executable, __file__, str(path)], env=env,
-                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
-  try:  # overlap: the parent computes the 1-device reference meanwhile
-    single = _compute()
-    log, _ = proc.communicate(timeout=300)
+  """Both sides in child processes, side by side, with XLA's default emitters (this process may
+  run with the suite's faster-compiling ones, which don't keep the 1- and 4-device programs
+  bit for bit the same: `conftest.default_emitter_flags`)."""
+  from conftest import default_emitter_flags  # pylint: disable=g-import-not-at-top
+  folder = tmp_path_factory.mktemp("sharding")
+  procs = {}
+  for devices in (1, NUM_DEVICES):
+    env = dict(os.environ, JAX_PLATFORMS="cpu")
+    env["XLA_FLAGS"] = (default_emitter_flags(env.get("XLA_FLAGS", "")) + " --xla_force_host_"
+                        f"platform_device_count={devices}").strip()
+    procs[devices] = subprocess.Popen([sys.executable, __file__, str(folder / f"{devices}.npz")],
+                                      env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+  out = {}
+  try:
+    for devices, proc in procs.items():
+      log, _ = proc.communicate(timeout=400)
+      assert proc.returncode == 0, log.decode()[-4000:]
+      with np.load(folder / f"{devices}.npz") as z:
+        out[devices] = dict(z)
   finally:
-    proc.kill()
-  assert proc.returncode == 0, log.decode()[-4000:]
-  with np.load(path) as z:
-    sharded = dict(z)
-  return single, sharded
+    for proc in procs.values():
+      proc.kill()
+  return out[1], out[NUM_DEVICES]
 
 
 def test_runs_on_one_and_four_devices(results):
