@@ -24,6 +24,7 @@ import argparse
 import dataclasses
 import pathlib
 import sys
+from unittest import mock
 
 import numpy as np
 
@@ -74,16 +75,14 @@ def main(argv=None, plan_fn=None):
       scene_ids = [ids[int(i)] for i in scene_ids]
     return real_select(strategy, *a, scene_ids=scene_ids, **k)
 
-  bench.select_pairs = select
   try:
-    records = bench.run_task(args.task, strategies=strategies, num_scenes=len(ids),
-                             time_limit=args.time_limit, out=args.out, checkpoint=args.checkpoint,
-                             scenes=sub, lanes=args.lanes, max_iterations=args.max_iterations,
-                             check=args.check, progress=not args.no_progress, plan_fn=plan_fn)
+    with mock.patch.object(bench, "select_pairs", select):
+      records = bench.run_task(args.task, strategies=strategies, num_scenes=len(ids),
+                               time_limit=args.time_limit, out=args.out, checkpoint=args.checkpoint,
+                               scenes=sub, lanes=args.lanes, max_iterations=args.max_iterations,
+                               check=args.check, progress=not args.no_progress, plan_fn=plan_fn)
   except bench.BenchError as e:
     raise SystemExit(f"hard_queries: {e}") from e
-  finally:
-    bench.select_pairs = real_select
   rows = []
   for s, rec in records.items():
     for k, q in sorted(rec["queries"].items(), key=lambda kv: int(kv[0])):

@@ -25,11 +25,15 @@ _try = [f"{k}={v}" for k, v in _OPTIONAL.items() if k not in _xla]
 if _try:
   import subprocess
   import sys
-  _probe = subprocess.run([sys.executable, "-c", "import jax.numpy as jnp; jnp.zeros(1).block_until_ready()"],
-                          env={**os.environ, "XLA_FLAGS": " ".join([_xla, *_flags, *_try]), "JAX_PLATFORMS": "cpu"},
-                          capture_output=True, timeout=120, check=False)
-  if _probe.returncode == 0:
-    _flags += _try
+  try:
+    _probe = subprocess.run([sys.executable, "-c", "import jax.numpy as jnp; jnp.zeros(1).block_until_ready()"],
+                            env={**os.environ, "XLA_FLAGS": " ".join([_xla, *_flags, *_try]),
+                                 "JAX_PLATFORMS": "cpu"},
+                            capture_output=True, timeout=120, check=False)
+    if _probe.returncode == 0:
+      _flags += _try
+  except (OSError, subprocess.TimeoutExpired):  # no probe, no optional flags
+    pass
 os.environ["XLA_FLAGS"] = " ".join([_xla] + _flags).strip()
 
 
