@@ -601,7 +601,9 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
   resumed into). With a time limit the budget never reaches, a query's outcome does not
   depend on how fast the host is: the search is fixed by its key and the compiled code
   (hosts of the same CPU model repeat it bit for bit; another instruction set may round
-  it elsewhere, results/cpu_isa_fo).
+  it elsewhere, results/cpu_isa_fo); so the environment's ``XLA_FLAGS``, when set, are
+  part of the settings too (whitespace-normalised): records made under other flags are
+  not resumed into.
   """
   if planner not in PLANNERS:
     raise ValueError(f"unknown planner {planner!r}; use one of {PLANNERS}")
@@ -639,6 +641,10 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
     raise ValueError(f"lanes must be >= 1, got {lanes}")
   if lanes > 1:
     settings["lanes"] = int(lanes)
+  if xla_flags := " ".join(os.environ.get("XLA_FLAGS", "").split()):
+    # Other XLA flags compile other code, which on a CPU may round a search elsewhere and
+    # so change it (results/cpu_isa_fo): a record is resumed only under the same flags.
+    settings["xla_flags"] = xla_flags
   if max_iterations is not None:
     if isinstance(max_iterations, bool) or not isinstance(max_iterations, (int, np.integer)) \
         or not 1 <= max_iterations < 2 ** 31:

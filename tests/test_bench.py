@@ -396,6 +396,40 @@ def test_lanes_reach_the_planner_and_the_settings(tmp_path, fo_scenes):
     bench.run_task("fixed_orientation", out=tmp_path / "k0", lanes=0, **kw)
 
 
+def test_xla_flags_are_settings_so_records_of_other_flags_are_not_resumed(tmp_path, fo_scenes,
+                                                                          monkeypatch):
+  """XLA_FLAGS (set: whitespace-normalised in the settings; unset or blank: no key) keep a
+  run from resuming into a record whose searches another compilation made."""
+  calls = []
+
+  def fake_plan(fns, cfg, starts, goals, params, lower, upper, keys, **kw):
+    calls.append(len(starts))
+    return fake_result(starts, goals, np.ones(len(starts), bool), fail=0)
+
+  kw = dict(strategies=("joint",), num_scenes=1, time_limit=1.0, scenes=fo_scenes, check=0,
+            progress=False, plan_fn=fake_plan)
+  settings = lambda d: json.loads(bench.record_path(
+      tmp_path / d, "fixed_orientation", "cbirrt", "joint").read_text())["settings"]
+  monkeypatch.setenv("XLA_FLAGS", "  --xla_a=1   --xla_b=2 ")
+  bench.run_task("fixed_orientation", out=tmp_path / "f", **kw)
+  assert settings("f")["xla_flags"] == "--xla_a=1 --xla_b=2"
+  monkeypatch.setenv("XLA_FLAGS", "--xla_a=1 --xla_b=2")  # the same flags: resumed, nothing left
+  bench.run_task("fixed_orientation", out=tmp_path / "f", **kw)
+  assert calls == [1]
+  monkeypatch.setenv("XLA_FLAGS", "--xla_a=1")
+  with pytest.raises(bench.BenchError, match="xla_flags"):
+    bench.run_task("fixed_orientation", out=tmp_path / "f", **kw)
+  for blank in (None, " "):
+    if blank is None:
+      monkeypatch.delenv("XLA_FLAGS")
+    else:
+      monkeypatch.setenv("XLA_FLAGS", blank)
+    with pytest.raises(bench.BenchError, match="xla_flags"):
+      bench.run_task("fixed_orientation", out=tmp_path / "f", **kw)
+  bench.run_task("fixed_orientation", out=tmp_path / "none", **kw)
+  assert "xla_flags" not in settings("none") and calls == [1, 1]
+
+
 def test_iteration_budget_reaches_the_planner_the_settings_and_the_tables(tmp_path, fo_scenes):
   """--max-iterations N: the planner gets max_iters=N (none without it), the settings and
   the table's settings line say N, a query that spent it is stored BUDGET (a failure,
