@@ -580,8 +580,13 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
              planner_overrides: dict | None = None, scenes_path: str | None = None,
              plan_fn: Callable | None = None, latent: dict | None = None,
              lanes: int = 1, compact_every: int | None = None,
-             max_iterations: int | None = None, log=print) -> dict[str, dict]:
+             max_iterations: int | None = None, scene_ids: Sequence[int] | None = None,
+             log=print) -> dict[str, dict]:
   """Runs (or resumes) one task's queries; -> {strategy: record}.
+
+  ``scene_ids``: plan these scenes of the file instead of the first ``num_scenes`` (their
+  records, picks and search keys are the ones a full run gives them, so runs over disjoint
+  scene sets, e.g. one per core, merge into one record: bench/merge_records.py).
 
   ``scenes`` overrides ``load_scenes(task_name, scenes_path)``;
   ``planner_overrides`` are ``CBiRRTConfig`` fields (recorded in the
@@ -625,9 +630,16 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
   task = tasks.get_task(task_name)
   if scenes is None:
     scenes = load_scenes(task_name, scenes_path)
-  num = min(int(num_scenes), len(scenes.obstacles))
-  if num < num_scenes:
-    log(f"[bench] {task_name}: the scene file holds {num} scenes; planning those, not {num_scenes}")
+  if scene_ids is not None:
+    try:
+      ids = check_scene_ids(scene_ids, len(scenes.obstacles))
+    except ValueError as e:  # on the command line: --scene-ids
+      raise BenchError(f"{task_name}: {e} (command line: --scene-ids)") from e
+  else:
+    num = min(int(num_scenes), len(scenes.obstacles))
+    if num < num_scenes:
+      log(f"[bench] {task_name}: the scene file holds {num} scenes; planning those, not {num_scenes}")
+    ids = list(range(num))
   try:
     cfg = ptasks.planner_config(**{"capacity": capacity, "max_capacity": max_capacity,
                                    **(planner_overrides or {})})
@@ -670,10 +682,10 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
     heads[s] = {"task": task_name, "planner": planner, "strategy": s}
     path = record_path(out, task_name, planner, s)
     records[s] = load_record(path, settings, heads[s], log=log)
-  todo = [Query(i, s) for i in range(num) for s in strategies
+  todo = [Query(i, s) for i in ids for s in strategies
           if str(i) not in records[s]["queries"]]
   if not todo:
-    log(f"[bench] {task_name}: all {num} scenes x {len(strategies)} strategies done")
+    log(f"[bench] {task_name}: all {len(ids)} scenes x {len(strategies)} strategies done")
     return records
 
   prep_start = time.perf_counter()
@@ -1082,6 +1094,42 @@ def positive(kind: type) -> Callable[[str], Any]:
   return parse
 
 
+def check_scene_ids(scene_ids: Sequence[int], num: int) -> list[int]:
+  """Scene indices -> a sorted list, each an integer in [0, num) and none twice (else ValueError)."""
+  ids = list(scene_ids)
+  bad = [i for i in ids if isinstance(i, bool) or not isinstance(i, (int, np.integer))]
+  if bad or not ids:
+    raise ValueError(f"scene ids must be a non-empty list of integers, got {scene_ids!r}")
+  if out := sorted({int(i) for i in ids if not 0 <= i < num}):
+    raise ValueError(f"scene ids {out} are not in the scene file (it holds scenes 0-{num - 1})")
+  if len(set(ids)) < len(ids):
+    raise ValueError(f"scene ids must be distinct, got {sorted(ids)}")
+  return sorted(int(i) for i in ids)
+
+
+def index_list(what: str = "scene index") -> Callable[[str], list[int]]:
+  """argparse type: '0-19,25' (comma list of indices and inclusive ranges) -> [0, ..., 19, 25]."""
+  def parse(text: str) -> list[int]:
+    ids = []
+    for part in (t.strip() for t in text.split(",")):
+      lo, dash, hi = part.partition("-")
+      try:
+        ids.extend(range(int(lo), int(hi) + 1) if dash else [int(part)])
+      except ValueError:
+        raise argparse.ArgumentTypeError(
+            f"{part!r} in {text!r} is no {what} or range (write e.g. 0-19,25)") from None
+      if dash and int(hi) < int(lo):
+        raise argparse.ArgumentTypeError(f"range {part!r} in {text!r} is empty (lo > hi)")
+    if len(set(ids)) < len(ids):
+      raise argparse.ArgumentTypeError(f"{text!r} names a {what} twice")
+    return ids
+  parse.__name__ = f"{what} list"
+  return parse
+
+
+scene_id_list = index_list("scene index")
+
+
 def add_query_args(p: argparse.ArgumentParser, *, task_default: str,
                    time_help: str) -> argparse.ArgumentParser:
   """The options that define a benchmark's queries (shared with bench/peers/)."""
@@ -1182,6 +1230,10 @@ def main(argv: Sequence[str] | None = None) -> int:
                       "queries into a narrower batch (default: 32 on a CPU, where it changes "
                       "timing only; 0, off, on a GPU, where it buys little and a narrower "
                       "batch may round differently; 0: keep the full width)")
+  p.add_argument("--scene-ids", type=scene_id_list, default=None,
+                 help="plan these scenes (e.g. 0-19,25) instead of the first --scenes; each "
+                      "query is the one a full run plans (same pick, same search key), so "
+                      "disjoint runs merge with bench/merge_records.py")
   p.add_argument("--tables-only", action="store_true", help="only rewrite the tables")
   p.add_argument("--no-progress", action="store_true")
   args = p.parse_args(argv)
@@ -1207,7 +1259,7 @@ def main(argv: Sequence[str] | None = None) -> int:
                  progress=not args.no_progress,
                  scenes_path=args.scenes_path, lanes=args.lanes,
                  compact_every=args.compact_every, max_iterations=args.max_iterations,
-                 latent={"step": args.latent_step, "jump_prob": args.jump_prob,
+                 scene_ids=args.scene_ids, latent={"step": args.latent_step, "jump_prob": args.jump_prob,
                          "sample_scale": args.latent_sample_scale})
       except BenchError as e:
         raise SystemExit(f"jaxconn.bench: {e}") from e
