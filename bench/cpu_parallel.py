@@ -44,7 +44,7 @@ def split(num_scenes: int, procs: int) -> list[list[int]]:
 
 def _done(folder: pathlib.Path) -> int:
   n = 0
-  for path in folder.glob("*/*.json"):
+  for path in folder.glob("p*/*/*.json"):  # parts/p<k>/<task>/<planner>_<strategy>.json
     try:
       n += len(json.loads(path.read_text()).get("queries", {}))
     except (OSError, ValueError):
@@ -109,8 +109,8 @@ def main(argv: Sequence[str] | None = None) -> int:
           f"{', '.join(str(out / 'parts' / f'p{k}.log') for k in failed)}); run again to resume",
           file=sys.stderr)
     return 1
-  print(f"[cpu_parallel] all {len(procs)} processes done in {time.monotonic() - start:.0f} s; "
-        "merging", flush=True)
+  print(f"[cpu_parallel] all {len(procs)} processes done in {time.monotonic() - start:.0f} s "
+        f"({_done(out / 'parts')} of {total} queries); merging", flush=True)
   try:
     merge_records.merge(out, [out / "parts" / f"p{k}" for _, _, k in procs])
   except merge_records.MergeError as e:

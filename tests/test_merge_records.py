@@ -181,6 +181,7 @@ def test_cpu_parallel_runs_pinned_parts_and_merges_them(tmp_path):
        "--", "--time-limit", "2", "--check", "1", "--max-capacity", "0"],
       capture_output=True, text=True, timeout=900)
   assert res.returncode == 0, res.stderr[-3000:]
+  assert "(2 of 2 queries); merging" in res.stdout, res.stdout[-2000:]
   merged = _rec(out, "joint")
   parts = cpu_parallel.split(2, len(cores))
   assert list(merged["queries"]) == ["0", "1"]

@@ -1,0 +1,1 @@
+../../cpu_tocabi_dual_20scenes/scenes_xml/tocabi_dual_14.xml

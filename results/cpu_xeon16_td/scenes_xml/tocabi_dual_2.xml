@@ -1,0 +1,1 @@
+../../cpu_tocabi_100s/per_query/scenes_xml/tocabi_dual_2.xml

@@ -1,0 +1,1 @@
+../../cpu_v2_tocabi_dual/scenes_xml/tocabi_dual_39.xml

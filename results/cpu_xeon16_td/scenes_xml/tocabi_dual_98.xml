@@ -1,0 +1,1 @@
+../../cpu_k10_td/scenes_xml/tocabi_dual_98.xml
