@@ -11,7 +11,8 @@ checked points, then the node insertion). With one query on a CPU nothing runs b
 the tick is the chain of those parts. Each part here is the planner's own function on one
 configuration of the task's scene, vmapped over a batch of one as in the planner, repeated
 ``--reps`` times inside one jitted ``fori_loop`` (each repetition shifted by a tiny amount so
-none is hoisted), so the times are in-program costs without dispatch. The whole tick is
+none is hoisted), so the times are in-program costs without dispatch; every part is timed
+before and after the search (a shared host's speed drifts). The whole tick is
 ``cbirrt.plan`` on the scene's Joint-Space pair for ``--search-s`` seconds (search time over
 steps). Writes ``tick_parts.{json,md}`` with the device, versions and command.
 
@@ -43,8 +44,8 @@ from jaxconn.planning import cbirrt, tree as tree_lib  # noqa: E402
 from jaxconn.planning import tasks as ptasks  # noqa: E402
 
 
-def in_program_ms(fn, args, reps: int) -> tuple[float, int]:
-  """fn(*args) repeated ``reps`` times in one jitted loop -> (ms per call, HLO ops of the program)."""
+def in_program(fn, args, reps: int):
+  """fn(*args) repeated ``reps`` times in one jitted loop -> (timer () -> ms per call, HLO lines)."""
   def loop(*args):
     def body(i, acc):
       # small float leaves only: shifting a tree's node array would add a pass over it
@@ -57,12 +58,15 @@ def in_program_ms(fn, args, reps: int) -> tuple[float, int]:
   compiled = jax.jit(loop).lower(*args).compile()
   ops = compiled.as_text().count("\n  ")  # instructions over all computations (a rough size)
   jax.block_until_ready(compiled(*args))
-  best = np.inf
-  for _ in range(3):
-    t0 = time.perf_counter()
-    jax.block_until_ready(compiled(*args))
-    best = min(best, time.perf_counter() - t0)
-  return 1e3 * best / reps, ops
+
+  def timer() -> float:
+    best = np.inf
+    for _ in range(3):
+      t0 = time.perf_counter()
+      jax.block_until_ready(compiled(*args))
+      best = min(best, time.perf_counter() - t0)
+    return 1e3 * best / reps
+  return timer, ops
 
 
 def main(argv=None) -> int:
@@ -106,27 +110,32 @@ def main(argv=None) -> int:
           (v(lambda a, c, pr: cbirrt._edge_ok(fns, cfg, a, c, pr, lower, upper, True,
                                                check_end=True)), (b(q0), b(q1), params), 1.0),
   }
-  rows = []
+  timers = []  # (name, timer, HLO lines, per tick): compiled first, timed around the search
   for name, (fn, fargs, per_tick) in parts.items():
-    ms, ops = in_program_ms(fn, fargs, args.reps)
-    rows.append(dict(part=name, ms=ms, hlo_ops=ops, per_tick=per_tick))
-    print(f"[tick_parts] {name}: {1e3 * ms:.1f} us ({ops} HLO lines)", flush=True)
+    timers.append((name, *in_program(fn, fargs, args.reps), per_tick))
   rng = np.random.default_rng(0)
   for size in (1024, 16384, 131072):
     nodes = jnp.asarray(rng.uniform(-2, 2, (1, 2, size, q0.shape[0])), jnp.float32)
     trees = tree_lib.TreePair(nodes=nodes, parent=jnp.zeros((1, 2, size), jnp.int32),
                               size=jnp.full((1, 2), size, jnp.int32))
     fn = v(lambda tr, q, size=size: tree_lib.nearest(tr, jnp.int32(0), q, limit=size))
-    ms, ops = in_program_ms(fn, (trees, b(q1)), max(10, args.reps // max(1, size // 1024)))
-    rows.append(dict(part=f"nearest node among {size:,} (once per extension begun)", ms=ms,
-                     hlo_ops=ops, per_tick=None))
-    print(f"[tick_parts] nearest among {size}: {1e3 * ms:.1f} us", flush=True)
+    timers.append((f"nearest node among {size:,} (once per extension begun)",
+                   *in_program(fn, (trees, b(q1)), max(10, args.reps // max(1, size // 1024))),
+                   None))
+  before = [t() for _, t, _, _ in timers]
   # the whole tick: the planner on the scene's Joint-Space pair
   keys = jax.random.PRNGKey(0)[None]
   res = cbirrt.plan(fns, cfg, b(q0), b(qg), params, task.lower, task.upper, keys,
                     time_limit=float(args.search_s))
   ticks = int(np.max(res.steps))
   tick_ms = 1e3 * float(res.elapsed_s) / max(ticks, 1)
+  after = [t() for _, t, _, _ in timers]
+  rows = [dict(part=name, ms=0.5 * (x + y), ms_before=x, ms_after=y, hlo_ops=ops,
+               per_tick=per_tick)
+          for (name, _, ops, per_tick), x, y in zip(timers, before, after)]
+  for r in rows:
+    print(f"[tick_parts] {r['part']}: {1e3 * r['ms_before']:.1f} / {1e3 * r['ms_after']:.1f} us "
+          f"before / after the search ({r['hlo_ops']} HLO lines)", flush=True)
   print(f"[tick_parts] whole tick: {1e3 * tick_ms:.1f} us over {ticks} ticks "
         f"({int(res.iterations[0])} iterations, {cbirrt.Status(int(res.status[0])).name})", flush=True)
   per = sum(r["ms"] * r["per_tick"] for r in rows if r["per_tick"])
@@ -145,16 +154,17 @@ def main(argv=None) -> int:
            f"Device {env['device']} on {env.get('host_cpu_model')}, {env['host_cores']} core(s) usable, "
            f"jax {env['jax']}, mujoco {env['mujoco']}, commit {env['git_commit']}"
            + (f", XLA_FLAGS `{env['xla_flags']}`" if env.get("xla_flags") else "") + ".", "",
-           "| part | us per call (in-program) | HLO lines of its timing program | per tick |",
-           "|---|---|---|---|"]
+           "| part | us per call (in-program), before / after the search | HLO lines of its "
+           "timing program | per tick |", "|---|---|---|---|"]
   for r in rows:
-    lines.append(f"| {r['part']} | {1e3 * r['ms']:.1f} | {r['hlo_ops']} | "
-                 f"{'1' if r['per_tick'] else '-'} |")
+    lines.append(f"| {r['part']} | {1e3 * r['ms_before']:.1f} / {1e3 * r['ms_after']:.1f} | "
+                 f"{r['hlo_ops']} | {'1' if r['per_tick'] else '-'} |")
   lines += ["", f"The whole tick (the planner, {summary['status']} after {ticks:,} ticks, "
             f"{summary['iterations']:,} iterations: an extension begins every "
             f"{1 / max(summary['extensions_per_tick'], 1e-9):.1f} ticks): "
             f"**{1e3 * tick_ms:.1f} us**; the step's projection and edge check alone: "
-            f"{1e3 * per:.1f} us ({per / tick_ms:.0%} of it)."]
+            f"{1e3 * per:.1f} us ({per / tick_ms:.0%} of it; the mean of the times before and "
+            f"after)."]
   _io.atomic_write(out / "tick_parts.md", lambda f: f.write("\n".join(lines) + "\n"), mode="w")
   print(f"[tick_parts] wrote {out / 'tick_parts.md'}")
   return 0
