@@ -168,12 +168,13 @@ def test_cpu_parallel_splits_interleaved_and_refuses_its_own_flags(tmp_path, cap
 
 
 def test_cpu_parallel_runs_pinned_parts_and_merges_them(tmp_path):
-  """Real benchmark processes (Joint-Space, scenes 0 and 1, 2 s limit), one per core (two
-  where two are usable); the merged record holds both scenes, each part pinned to its core."""
+  """A real benchmark process (Joint-Space, scenes 0 and 1, 2 s limit) pinned to one core
+  (one part: a second would double the test's compilation; the merge of several parts is
+  tested above); the merged record holds both scenes and says where they ran."""
   import os
   import subprocess
   import sys
-  cores = sorted(os.sched_getaffinity(0))[:2]
+  cores = sorted(os.sched_getaffinity(0))[:1]
   out = tmp_path / "cp"
   res = subprocess.run(
       [sys.executable, str(_CP), "--task", NAME, "--strategy", "joint", "--scenes", "2",
