@@ -8,8 +8,10 @@ interleaved, so the hard scenes spread) for every strategy, each query alone
 (``--batch-queries 1``: one compilation per process), into ``DIR/parts/p<k>``; then the parts
 are merged into ``DIR`` (``bench/merge_records.py``: the same records, picks and searches as
 one process planning every scene, since a query's pick and key depend on its scene index
-alone) and the tables are written. The time limit holds per query as in a single process:
-each process has its core to itself. Run it again to resume (each part resumes its record).
+alone) and the tables are written. Each process has its core to itself, not the machine: on the
+lent 16-vCPU Xeon a search took 2.11x its time alone with 16 processes running
+(results/cpu_xeon16_fo), so with a wall-clock limit give fewer processes than cores where each
+query's speed matters. Run it again to resume (each part resumes its record).
 Logs: ``DIR/parts/p<k>.log``; a line every ``--report-s`` seconds counts the finished queries.
 
 ``JAX_PLATFORMS`` defaults to ``cpu`` for the children (a GPU host's processes stay off its
