@@ -76,8 +76,7 @@ def main(argv: Sequence[str] | None = None) -> int:
       p.error(f"{flag} is this script's to set (it splits the scenes); drop it after --")
   out = pathlib.Path(args.out)
   parts = split(args.scenes, len(args.cores))
-  n_strat = len([s for s in args.strategy.split(",") if s.strip()])
-  total = args.scenes * n_strat
+  total = args.scenes * len(bench._csv(args.strategy, bench.STRATEGIES, "strategy"))
   env = {**os.environ, "JAX_PLATFORMS": os.environ.get("JAX_PLATFORMS", "cpu"),
          "PYTHONUNBUFFERED": "1"}
   (out / "parts").mkdir(parents=True, exist_ok=True)

@@ -32,7 +32,7 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 if str(ROOT) not in sys.path:
   sys.path.insert(0, str(ROOT))
 # pylint: disable=wrong-import-position
-from jaxconn import bench  # noqa: E402
+from jaxconn import _io, bench  # noqa: E402
 
 # What must agree for two records' queries to belong in one record.
 SAME_RECORD = ("format", "task", "planner", "strategy", "settings", "model_sha256")
@@ -43,7 +43,8 @@ class MergeError(ValueError):
   pass
 
 
-def _records(folder: pathlib.Path, planner: str) -> dict[tuple[str, str], pathlib.Path]:
+def _records(folder: pathlib.Path, planner: str) -> dict[tuple[str, str], dict]:
+  """{(task, strategy): record} of the benchmark records under ``folder``."""
   found = {}
   for path in sorted(folder.glob(f"*/{planner}_*.json")):
     try:
@@ -52,7 +53,7 @@ def _records(folder: pathlib.Path, planner: str) -> dict[tuple[str, str], pathli
       raise MergeError(f"{path}: unreadable record ({e})") from e
     if not isinstance(rec, dict) or rec.get("format") != bench.FORMAT:
       continue  # not a benchmark record (e.g. a summary written beside them)
-    found[(rec["task"], rec["strategy"])] = path
+    found[(rec["task"], rec["strategy"])] = rec
   return found
 
 
@@ -64,10 +65,8 @@ def _copy(src_root: pathlib.Path, rel: str, dst_root: pathlib.Path) -> None:
     if not filecmp.cmp(src, dst, shallow=False):
       raise MergeError(f"{dst} exists and differs from {src}: merge into an empty folder")
     return
-  dst.parent.mkdir(parents=True, exist_ok=True)
-  tmp = dst.with_name(f".{dst.name}.merge-tmp")
-  shutil.copyfile(src, tmp)
-  tmp.replace(dst)
+  with open(src, "rb") as f:
+    _io.atomic_write(dst, lambda out: shutil.copyfileobj(f, out), mode="wb")
 
 
 def _includes(xml: pathlib.Path) -> list[str]:
@@ -89,15 +88,14 @@ def merge(out: str | pathlib.Path, sources: Sequence[str | pathlib.Path],
       raise MergeError(f"{s} is not a folder (give the benchmark's --out folders)")
     if s.resolve() == out.resolve():
       raise MergeError(f"{s} is the output folder: OUT's own records are merged anyway")
-  groups: dict[tuple[str, str], list[tuple[pathlib.Path, pathlib.Path]]] = {}
+  groups: dict[tuple[str, str], list[tuple[pathlib.Path, dict]]] = {}
   for root in ([out] if out.is_dir() else []) + srcs:
-    for key, path in _records(root, planner).items():
-      groups.setdefault(key, []).append((root, path))
+    for key, rec in _records(root, planner).items():
+      groups.setdefault(key, []).append((root, rec))
   if not any(root != out for g in groups.values() for root, _ in g):
     raise MergeError(f"no {planner} records under {', '.join(map(str, srcs))}")
   written = []
-  for (task, strategy), members in sorted(groups.items()):
-    recs = [(root, json.loads(path.read_text())) for root, path in members]
+  for (task, strategy), recs in sorted(groups.items()):
     first_root, first = recs[0]
     env0 = first.get("environment", {})
     merged = {k: v for k, v in first.items() if k not in ("queries", "merged")}
