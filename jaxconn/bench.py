@@ -644,7 +644,7 @@ def run_task(task_name: str, *, strategies: Sequence[str] = STRATEGIES,
     cfg = ptasks.planner_config(**{"capacity": capacity, "max_capacity": max_capacity,
                                    **(planner_overrides or {})})
   except ValueError as e:  # names the setting; on the command line: --capacity / --max-capacity
-    raise BenchError(f"{task_name}: {e} (command line: --capacity / --max-capacity)") from e
+    raise BenchError(f"{task_name}: {e} (command line: --step / --capacity / --max-capacity)") from e
   fns = base_fns = ptasks.task_fns(task)
   settings = {"time_limit": float(time_limit), "seed": int(seed),
               "tol": ptasks.DEFAULT_TOL, "margin": ptasks.DEFAULT_MARGIN,
@@ -1208,6 +1208,10 @@ def main(argv: Sequence[str] | None = None) -> int:
                  help="queries per batched plan call instead, scene by scene, strategies "
                  "in order: --batch-queries 1 plans each query alone, every strategy in "
                  "one process and one compilation")
+  p.add_argument("--step", type=positive(float), default=None,
+                 help="CBiRRT's delta, the longest unprojected step in rad (default: "
+                      "jaxconn.planning.tasks.planner_config's; the paper used 0.05-0.5; "
+                      "recorded in the settings, so records of another step are not resumed into)")
   p.add_argument("--capacity", type=int, default=32768,
                  help="initial tree capacity (nodes per tree)")
   p.add_argument("--max-capacity", type=int, default=262144,
@@ -1259,7 +1263,9 @@ def main(argv: Sequence[str] | None = None) -> int:
                  progress=not args.no_progress,
                  scenes_path=args.scenes_path, lanes=args.lanes,
                  compact_every=args.compact_every, max_iterations=args.max_iterations,
-                 scene_ids=args.scene_ids, latent={"step": args.latent_step, "jump_prob": args.jump_prob,
+                 scene_ids=args.scene_ids,
+                 planner_overrides=None if args.step is None else {"step": args.step},
+                 latent={"step": args.latent_step, "jump_prob": args.jump_prob,
                          "sample_scale": args.latent_sample_scale})
       except BenchError as e:
         raise SystemExit(f"jaxconn.bench: {e}") from e

@@ -124,6 +124,7 @@ def test_cli_rejects_unknown_names():
     (["--scenes", "-1"], "--scenes: must be a finite number > 0, got '-1'"),
     (["--scenes", "2.5"], "--scenes: '2.5' is not an integer"),
     (["--lanes", "0"], "--lanes: must be a finite number > 0, got '0'"),
+    (["--step", "0"], "--step: must be a finite number > 0, got '0'"),
     (["--compact-every", "-1"], "--compact-every must be >= 0")])
 def test_cli_rejects_bad_numbers(capsys, args, match):
   with pytest.raises(SystemExit) as e:
@@ -394,6 +395,34 @@ def test_lanes_reach_the_planner_and_the_settings(tmp_path, fo_scenes):
     bench.run_task("fixed_orientation", out=tmp_path / "k4", lanes=2, **kw)
   with pytest.raises(ValueError, match="lanes"):
     bench.run_task("fixed_orientation", out=tmp_path / "k0", lanes=0, **kw)
+
+
+def test_step_reaches_the_planner_and_the_settings(tmp_path, fo_scenes, monkeypatch):
+  """--step D: run_task gets planner_overrides {"step": D} (none without it), the planner's
+  config has step D, the record's settings say D, and a record of another step is not
+  resumed into."""
+  cfgs = []
+
+  def fake_plan(fns, cfg, starts, goals, params, lower, upper, keys, **kw):
+    cfgs.append(cfg)
+    return fake_result(starts, goals, np.ones(len(starts), bool), fail=0)
+
+  kw = dict(strategies=("joint",), num_scenes=1, time_limit=1.0, scenes=fo_scenes, check=0,
+            progress=False, plan_fn=fake_plan)
+  bench.run_task("fixed_orientation", out=tmp_path / "s", planner_overrides={"step": 0.25}, **kw)
+  bench.run_task("fixed_orientation", out=tmp_path / "d", **kw)
+  assert [c.step for c in cfgs] == [0.25, ptasks.planner_config().step]
+  settings = json.loads(bench.record_path(
+      tmp_path / "s", "fixed_orientation", "cbirrt", "joint").read_text())["settings"]
+  assert settings["planner_config"]["step"] == 0.25
+  with pytest.raises(bench.BenchError, match="step"):
+    bench.run_task("fixed_orientation", out=tmp_path / "s", **kw)
+  seen = []
+  monkeypatch.setattr(bench, "run_task", lambda *a, **k: seen.append(k["planner_overrides"]))
+  monkeypatch.setattr(bench, "write_tables", lambda *a, **k: [])
+  for argv in (["--step", "0.3"], []):
+    bench.main(["--task", "dual", "--no-progress", "--out", str(tmp_path / "cli"), *argv])
+  assert seen == [{"step": 0.3}, None]
 
 
 def test_xla_flags_are_settings_so_records_of_other_flags_are_not_resumed(tmp_path, fo_scenes,
