@@ -1,0 +1,1 @@
+../../../../cpu_50k_100s/per_query/scenes_xml/fixed_orientation_0.xml

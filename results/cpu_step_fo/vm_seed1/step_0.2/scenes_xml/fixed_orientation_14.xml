@@ -1,0 +1,1 @@
+../../../../cpu_v2/scenes_xml/fixed_orientation_14.xml

@@ -1,0 +1,1 @@
+../../../../cpu_fo_rebuilt/scenes_xml/fixed_orientation_21.xml
