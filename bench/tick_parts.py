@@ -16,11 +16,13 @@ before and after the search (a shared host's speed drifts). The whole tick is
 ``cbirrt.plan`` on the scene's Joint-Space pair for ``--search-s`` seconds (search time over
 steps). Writes ``tick_parts.{json,md}`` with the device, versions and command.
 
-What bounds it: the parts are a few thousand floating-point operations each (a 7- to 21-joint
-kinematics walk, a few dozen capsule-box distances), microseconds of arithmetic; the measured
-times are dominated by per-operation overhead of XLA's CPU runtime (each fused kernel and
-each loop iteration a separate call), which the ``kernel-calls`` estimate beside each part
-makes explicit (HLO instructions of its compiled loop body).
+What bounds it: a point check is a 7- to 21-joint kinematics walk and the collision model's
+pairs (fixed_orientation: 122 closed-form self pairs and 209 capsule-box pairs, each an
+18-step golden-section search, some 10^5 floating-point operations a point); on the 2-core
+development VM the measured times are dominated by per-operation overhead of XLA's CPU runtime
+(each fused kernel and each loop iteration a separate call), which the HLO size beside each
+part makes explicit (instructions of its compiled timing program), while on a busy 16-core
+Xeon a step's cost grew with its edge points (results/cpu_step_fo).
 """
 from __future__ import annotations
 
