@@ -20,18 +20,20 @@ stop it with a message that names the fix.
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import pathlib
 import sys
 
 import numpy as np
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+for path in (ROOT, ROOT / "bench"):  # jaxconn from this checkout; bench/_analysis
+  if str(path) not in sys.path:
+    sys.path.insert(0, str(path))
+# pylint: disable=wrong-import-position
+from jaxconn import bench  # noqa: E402
 
 DEFAULT_AT = "1,2,5,10,30,60,100"
-
-
 RATE_MIN_S = 5.0  # queries searching at least this long give the sustained step rate
 
 
@@ -82,11 +84,14 @@ def analyse(task: str, runs: list[tuple[str, pathlib.Path]], strategies: list[st
     entry = {"label": label, "folder": str(folder), "strategies": {}}
     pooled, rate = [], []
     for s in strategies:
-      path = folder / task / f"{planner}_{s}.json"
+      path = bench.record_path(folder, task, planner, s)
       if not path.is_file():
         raise SystemExit(f"solved_by_time: no record {path}: run jaxconn.bench --task {task} "
                          f"--strategy {s} --out {folder} first, or leave {s} out (--strategy)")
-      rec = json.loads(path.read_text())
+      try:
+        rec = bench.read_record(path)
+      except bench.BenchError as e:
+        raise SystemExit(f"solved_by_time: {e}") from e
       st = rec["settings"]
       here = (st.get("scenes"), st["time_limit"])
       if ref is None:

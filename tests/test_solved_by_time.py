@@ -10,6 +10,8 @@ sys.path.insert(0, str(ROOT / "bench"))
 
 import solved_by_time  # noqa: E402
 
+from jaxconn import bench  # noqa: E402
+
 
 def _record(folder, strategy, times, step=0.1, limit=100.0, scenes="abc"):
   """A record of len(times) queries; None: unsolved (TIMEOUT). Query i took 1000 (i + 1)
@@ -18,7 +20,7 @@ def _record(folder, strategy, times, step=0.1, limit=100.0, scenes="abc"):
                       {"success": False, "status": "TIMEOUT", "time_s": None})
              | {"steps": 1000 * (i + 1), "iterations": 10 * (i + 1)}
              for i, t in enumerate(times)}
-  rec = {"settings": {"time_limit": limit, "scenes": scenes, "planner_config": {"step": step}},
+  rec = {"format": bench.FORMAT, "settings": {"time_limit": limit, "scenes": scenes, "planner_config": {"step": step}},
          "environment": {"host_cpu_model": "test cpu"}, "queries": queries}
   path = pathlib.Path(folder) / "fixed_orientation" / f"cbirrt_{strategy}.json"
   path.parent.mkdir(parents=True, exist_ok=True)
@@ -73,3 +75,6 @@ def test_refuses_missing_records_and_other_protocols(tmp_path):
       solved_by_time.main(["fixed_orientation", f"a={a}", f"o={other}", "--strategy", "joint"])
   with pytest.raises(SystemExit):
     solved_by_time.main(["fixed_orientation", str(a)])  # not LABEL=DIR: a usage error
+  bench.record_path(c, "fixed_orientation", "cbirrt", "joint").write_text("{not json")
+  with pytest.raises(SystemExit, match="unreadable record"):
+    solved_by_time.main(["fixed_orientation", f"c={c}", "--strategy", "joint"])
